@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(vesicle VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VESICLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VESICLE_BUILD_TESTS "Build the test suite" ON)
+option(VESICLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VESICLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+# SuiteSparse 5 (Debian 12) ships no CMake or pkg-config files for UMFPACK.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+add_library(SuiteSparse::UMFPACK UNKNOWN IMPORTED)
+set_target_properties(SuiteSparse::UMFPACK PROPERTIES IMPORTED_LOCATION ${UMFPACK_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${UMFPACK_INCLUDE_DIR})
+
+configure_file(src/common/version.hpp.in ${PROJECT_BINARY_DIR}/generated/common/version.hpp @ONLY)
+
+# One library per folder; each links only the folders below it (STYLE.md layout rule,
+# also enforced by tests/layering).
+add_subdirectory(src/common)
+add_subdirectory(src/mesh)
+add_subdirectory(src/fe)
+add_subdirectory(src/linalg)
+add_subdirectory(src/geometry)
+add_subdirectory(src/assembly)
+add_subdirectory(src/io)
+add_subdirectory(src/cli)
+
+if(VESICLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+add_library(vesicle_mesh STATIC
+  triangle_mesh.cpp
+  icosphere.cpp
+)
+target_link_libraries(vesicle_mesh PUBLIC vesicle_common)

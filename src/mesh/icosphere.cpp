@@ -1,0 +1,59 @@
+#include "mesh/icosphere.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "common/error.hpp"
+
+namespace vesicle {
+
+SurfaceMeshData make_icosphere(int level, Real radius) {
+  VESICLE_CHECK(level >= 0, "icosphere level must be >= 0, got " << level);
+  VESICLE_CHECK(radius > 0.0, "icosphere radius must be > 0, got " << radius);
+  const Real phi = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vec3> vertices = {{-1, phi, 0}, {1, phi, 0},  {-1, -phi, 0}, {1, -phi, 0},
+                                {0, -1, phi}, {0, 1, phi},  {0, -1, -phi}, {0, 1, -phi},
+                                {phi, 0, -1}, {phi, 0, 1},  {-phi, 0, -1}, {-phi, 0, 1}};
+  for (Vec3& v : vertices) v.normalize();
+  std::vector<TriangleMesh::Triangle> triangles = {
+      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<Index, Index>, Index> midpoint;
+    auto mid = [&](Index a, Index b) {
+      auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      vertices.push_back((vertices[a] + vertices[b]).normalized());
+      const Index m = static_cast<Index>(vertices.size()) - 1;
+      midpoint.emplace(key, m);
+      return m;
+    };
+    std::vector<TriangleMesh::Triangle> refined;
+    refined.reserve(4 * triangles.size());
+    for (const auto& t : triangles) {
+      const Index a = mid(t[0], t[1]);
+      const Index b = mid(t[1], t[2]);
+      const Index c = mid(t[2], t[0]);
+      refined.push_back({t[0], a, c});
+      refined.push_back({t[1], b, a});
+      refined.push_back({t[2], c, b});
+      refined.push_back({a, b, c});
+    }
+    triangles = std::move(refined);
+  }
+  SurfaceMeshData data{TriangleMesh(static_cast<Index>(vertices.size()), std::move(triangles)),
+                       Points()};
+  const TriangleMesh& mesh = data.mesh;
+  data.nodes.resize(mesh.n_p2_nodes(), 3);
+  for (Index v = 0; v < mesh.n_vertices(); ++v) data.nodes.row(v) = radius * vertices[v];
+  for (Index e = 0; e < mesh.n_edges(); ++e) {
+    const auto& ed = mesh.edge(e);
+    data.nodes.row(mesh.n_vertices() + e) =
+        radius * (vertices[ed[0]] + vertices[ed[1]]).normalized();
+  }
+  return data;
+}
+
+}  // namespace vesicle

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# vesicle_add_test(<name> LABEL quick|validation SOURCES ... LIBS ...)
+# One GoogleTest executable; every TEST in it becomes a CTest test with the given label.
+function(vesicle_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_LABEL)
+    message(FATAL_ERROR "vesicle_add_test(${name}): LABEL quick or validation is required")
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} vesicle_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+add_subdirectory(support)
+add_subdirectory(layering)
+add_subdirectory(mesh)
+add_subdirectory(fe)
+add_subdirectory(linalg)
+add_subdirectory(geometry)
+add_subdirectory(assembly)
+add_subdirectory(io)
+add_subdirectory(cli)
