@@ -1,2 +1,6 @@
-add_executable(vesicle main.cpp)
-target_link_libraries(vesicle PRIVATE vesicle_mesh vesicle_fe CLI11::CLI11)
+add_executable(vesicle
+  main.cpp
+  verify_command.cpp
+  simulation_keys.cpp
+)
+target_link_libraries(vesicle PRIVATE vesicle_models vesicle_io CLI11::CLI11 nlohmann_json::nlohmann_json)

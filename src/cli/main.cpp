@@ -1,7 +1,8 @@
-// The vesicle command-line program.
+// The vesicle command-line program: one subcommand per task, each in its own file.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cli/verify_command.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
 
@@ -9,10 +10,14 @@ int main(int argc, char** argv) {
   CLI::App app{"vesicle: two-phase fluid deformable surfaces by surface finite elements"};
   app.set_version_flag("--version", vesicle::version);
   app.require_subcommand(1);
+  vesicle::cli::add_verify_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const vesicle::Error& e) {
+    std::cerr << "vesicle: error: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Scalar, index and Eigen aliases used everywhere. We are always a 2-manifold in R^3, in double.
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <Eigen/SparseCore>
 #include <cstdint>
 

@@ -1,1 +1,4 @@
-# src/geometry
+add_library(vesicle_geometry STATIC
+  surface_geometry.cpp
+)
+target_link_libraries(vesicle_geometry PUBLIC vesicle_fe)

@@ -1,1 +1,11 @@
-# src/linalg
+# src/linalg: linear solvers behind LinearSolver (direct: UMFPACK, Eigen SparseLU; Krylov: GMRES).
+add_library(vesicle_linalg STATIC
+  linear_solver.cpp
+  direct_solver.cpp
+  umfpack_solver.cpp
+  sparse_lu_solver.cpp
+  gmres_solver.cpp
+  lagged_factorization_solver.cpp
+  make_linear_solver.cpp
+)
+target_link_libraries(vesicle_linalg PUBLIC vesicle_common SuiteSparse::UMFPACK)

@@ -9,6 +9,9 @@ namespace vesicle {
 
 SurfaceMeshData make_icosphere(int level, Real radius) {
   VESICLE_CHECK(level >= 0, "icosphere level must be >= 0, got " << level);
+  // Level 13 has 20 * 4^13 > 2^31 triangles: its counts would overflow the 32-bit Index.
+  VESICLE_CHECK(level <= 12, "icosphere level must be <= 12 (beyond, the 20 * 4^L triangles "
+                             "overflow the 32-bit Index), got " << level);
   VESICLE_CHECK(radius > 0.0, "icosphere radius must be > 0, got " << radius);
   const Real phi = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> vertices = {{-1, phi, 0}, {1, phi, 0},  {-1, -phi, 0}, {1, -phi, 0},

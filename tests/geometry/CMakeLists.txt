@@ -1,1 +1,1 @@
-# tests for src/geometry
+vesicle_add_test(geometry_test LABEL quick SOURCES surface_geometry_test.cpp LIBS vesicle_geometry)

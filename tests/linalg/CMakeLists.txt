@@ -1,1 +1,4 @@
 # tests for src/linalg
+vesicle_add_test(linalg_test LABEL quick
+  SOURCES direct_solver_test.cpp gmres_solver_test.cpp make_linear_solver_test.cpp
+  LIBS vesicle_linalg)

@@ -1,0 +1,108 @@
+#include "cli/simulation_keys.hpp"
+
+#include "common/error.hpp"
+#include "io/config/config.hpp"
+
+namespace vesicle {
+
+namespace {
+
+using R = ValueRange;
+
+ConfigSchema make_simulation_schema() {
+  ConfigSchema s;
+  // clang-format off
+  s.begin_group("surface");
+  s.declare_choice ("surface",     "icosphere", {"icosphere", "ellipsoid", "torus", "file"},
+                    "initial surface: sphere of `radius`, ellipsoid `ellipsoid_a/b/c`, torus `torus_R/r`, or `mesh_file`");
+  s.declare_integer("level",       4,    R::closed(0, 8),      "", "icosphere refinement level (20 * 4^level triangles), also for the ellipsoid; 4 resolves eps = 0.02");
+  s.declare_real   ("radius",      1.0,  R::greater_than(0),   "1", "sphere radius (surface = icosphere)");
+  s.declare_real   ("ellipsoid_a", 1.2,  R::greater_than(0),   "1", "ellipsoid semi-axis along x (surface = ellipsoid)");
+  s.declare_real   ("ellipsoid_b", 1.0,  R::greater_than(0),   "1", "ellipsoid semi-axis along y (surface = ellipsoid)");
+  s.declare_real   ("ellipsoid_c", 0.8,  R::greater_than(0),   "1", "ellipsoid semi-axis along z (surface = ellipsoid)");
+  s.declare_real   ("torus_R",     1.0,  R::greater_than(0),   "1", "torus major radius, centre to tube axis (surface = torus)");
+  s.declare_real   ("torus_r",     0.4,  R::greater_than(0),   "1", "torus minor (tube) radius, < torus_R (surface = torus)");
+  s.declare_integer("torus_n_major", 64, R::at_least(3),       "", "torus cells around the z axis (surface = torus)");
+  s.declare_integer("torus_n_minor", 24, R::at_least(3),       "", "torus cells around the tube (surface = torus)");
+  s.declare_string ("mesh_file",   "",
+                    "closed, outward-oriented triangle mesh to start from (surface = file)");
+
+  s.begin_group("model");
+  s.declare_choice ("model",       "full", {"full", "one_component", "stationary_two_phase", "stationary_one_phase"},
+                    "full two-phase model, or a reduced one (MODEL.md 6): constant phi; fixed surface with u.nu = 0 with or without phase field");
+  s.declare_real   ("eps",         0.02, R::greater_than(0),   "1", "phase-field interface width");
+  s.declare_real   ("m",           1e-3, R::greater_than(0),   "1", "Cahn-Hilliard mobility");
+  s.declare_real   ("sigma",       1.0,  R::at_least(0),       "1", "line tension; the Ginzburg-Landau energy uses s~ = 3/(2 sqrt 2) sigma (the paper's '3/2 sqrt 2' is a typo)");
+  s.declare_real   ("Re",          3.0,  R::greater_than(0),   "1", "Reynolds number (viscous term (2/Re) div_C sigma(u))");
+  s.declare_real   ("gamma",       0.0,  R::at_least(0),       "1", "friction coefficient (force -gamma u)");
+  s.declare_real   ("k1",          0.02, R::at_least(0),       "1", "bending stiffness of the phase phi = +1");
+  s.declare_real   ("k2",          0.02, R::at_least(0),       "1", "bending stiffness of the phase phi = -1");
+  s.declare_real   ("H0_1",        0.0,  R::any(),             "1", "spontaneous curvature of the phase phi = +1 (H = tr B: -2 on the unit sphere)");
+  s.declare_real   ("H0_2",        0.0,  R::any(),             "1", "spontaneous curvature of the phase phi = -1");
+
+  s.begin_group("initial condition");
+  s.declare_choice ("initial_phase", "phi0", {"phi0", "phi1", "constant"},
+                    "phi0 = tanh(alpha x_1); phi1 = clip(-1 + sum of Gaussians, -1, 1) at seeded random points; or phi_constant");
+  s.declare_real   ("alpha",       100.0, R::greater_than(0),  "1", "steepness of phi0 = tanh(alpha x_1)");
+  s.declare_real   ("beta",        100.0, R::greater_than(0),  "1", "Gaussian sharpness of phi1: exp(-beta/2 |x - x_i|^2)");
+  s.declare_integer("n_gaussians", 0,    R::at_least(0),       "", "number of Gaussians of phi1 (N + 1 in MODEL.md 5); 0 = the smallest giving phi1 > 0 on half the area (reported)");
+  s.declare_integer("seed",        1,    R::at_least(0),       "", "seed of the std::mt19937_64 drawing the Gaussian centres of phi1");
+  s.declare_real   ("phi_constant", 1.0, R::closed(-1, 1),     "1", "phi for initial_phase = constant and for the one-phase models (one_component, stationary_one_phase)");
+
+  s.begin_group("time");
+  s.declare_real   ("tau",         1e-3, R::greater_than(0),   "1", "time step");
+  s.declare_real   ("t_end",       0.5,  R::at_least(0),       "1", "end time (stop_reason end_time); 0 = none: run to the critical time, equilibrium or t_max");
+  s.declare_integer("max_steps",   0,    R::at_least(0),       "steps", "stop after this many time steps; 0 = no limit");
+  s.declare_real   ("K0",          -10.0, R::less_than(0),     "1", "critical Gaussian curvature: stop at the critical time T = first t with min K < K0");
+  s.declare_real   ("equilibrium_kinetic_tol",     1e-8, R::at_least(0), "1", "equilibrium when E_K is below this and the energy rate below equilibrium_energy_rate_tol; 0 = never");
+  s.declare_real   ("equilibrium_energy_rate_tol", 1e-7, R::at_least(0), "1", "equilibrium when |d E_total / dt| is below this and E_K below equilibrium_kinetic_tol; 0 = never");
+  s.declare_real   ("t_max",       500.0, R::greater_than(0),  "1", "time cap of a run without critical time (T = infinity is then reported)");
+
+  s.begin_group("output");
+  s.declare_integer("output_interval", 10, R::at_least(0),     "steps", "write a VTU snapshot every this many steps (and the first and last); 0 = first and last only");
+
+  s.begin_group("scheme");
+  s.declare_boolean("gl_normal_force", true,
+                    "include the Ginzburg-Landau normal force in b_N (MODEL.md 3.3 (b)); false = the paper's printed Problem 4");
+  s.declare_choice ("shape_operator", "p2_map", {"p2_map", "projected_normal"},
+                    "B_h from the P2 map's second derivatives, or -P grad of the L2-projected P2 normal (MODEL.md 3.3)");
+  s.declare_integer("quadrature_degree", 8, R::closed(1, 12),  "", "exact degree of the triangle quadrature rule (>= 8 advised, MODEL.md 3.1)");
+  s.declare_integer("pre_relax_steps", 100, R::at_least(0),    "", "at most this many mesh relaxation solves (u = 0, no normal motion) before step 1; 0 = no pre-relaxation");
+  s.declare_real   ("pre_relax_tol", 1e-10, R::greater_than(0), "1", "pre-relaxation stops once the largest node displacement of a solve is below this");
+
+  s.begin_group("linear solver");
+  s.declare_choice ("linear_solver", "umfpack", {"umfpack", "sparselu"},
+                    "sparse direct solver of each step's linear systems: SuiteSparse UMFPACK or Eigen SparseLU");
+  // clang-format on
+
+  s.add_check("torus_r < torus_R (an embedded torus)", [](const Config& c) {
+    VESICLE_CHECK(c.get_real("torus_r") < c.get_real("torus_R"),
+                  "torus_r must be smaller than torus_R: " << c.describe("torus_r") << ", "
+                                                           << c.describe("torus_R"));
+  });
+  s.add_check("surface = file needs a mesh_file", [](const Config& c) {
+    VESICLE_CHECK(c.get_string("surface") != "file" || !c.get_string("mesh_file").empty(),
+                  "surface = \"file\" needs a mesh_file: " << c.describe("surface") << ", "
+                                                           << c.describe("mesh_file"));
+  });
+  s.add_check("t_end <= t_max", [](const Config& c) {
+    VESICLE_CHECK(c.get_real("t_end") <= c.get_real("t_max"),
+                  "t_end must not exceed t_max: " << c.describe("t_end") << ", "
+                                                  << c.describe("t_max"));
+  });
+  s.add_check("tau <= t_end when an end time is set", [](const Config& c) {
+    VESICLE_CHECK(c.get_real("t_end") == 0 || c.get_real("tau") <= c.get_real("t_end"),
+                  "the time step must not exceed the end time: " << c.describe("tau") << ", "
+                                                                 << c.describe("t_end"));
+  });
+  return s;
+}
+
+}  // namespace
+
+const ConfigSchema& simulation_schema() {
+  static const ConfigSchema schema = make_simulation_schema();
+  return schema;
+}
+
+}  // namespace vesicle

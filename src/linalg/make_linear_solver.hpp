@@ -1,0 +1,19 @@
+#pragma once
+// Linear solvers by configuration name.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "linalg/linear_solver.hpp"
+
+namespace vesicle {
+
+/// The names make_linear_solver accepts: "umfpack" (UmfpackSolver), "sparselu" (SparseLuSolver),
+/// "lagged_umfpack", "lagged_sparselu" (LaggedFactorizationSolver: GMRES preconditioned by an
+/// earlier factorization of that direct solver).
+std::vector<std::string> linear_solver_names();
+
+/// A new, unanalyzed solver. Throws vesicle::Error for an unknown name, listing the valid ones.
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name);
+
+}  // namespace vesicle

@@ -1,0 +1,9 @@
+add_library(vesicle_models STATIC
+  laplace_beltrami_problem.cpp
+  shape_operator.cpp
+  surface_flow_step.cpp
+  cahn_hilliard_step.cpp
+  energies.cpp
+  initial_conditions.cpp
+)
+target_link_libraries(vesicle_models PUBLIC vesicle_assembly)

@@ -1,0 +1,134 @@
+#include "models/energies.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "common/error.hpp"
+#include "models/material_functions.hpp"
+
+namespace vesicle {
+
+namespace {
+
+Eigen::Matrix<double, 6, 1> gather(const VecX& f, const std::array<Index, 6>& dofs) {
+  Eigen::Matrix<double, 6, 1> v;
+  for (int a = 0; a < 6; ++a) v[a] = f[dofs[a]];
+  return v;
+}
+
+void check_scalar(const SurfaceGeometry& geometry, const VecX& f, const char* what) {
+  VESICLE_CHECK(f.size() == geometry.mesh().n_p2_nodes(),
+                what << ": expected a P2 field of " << geometry.mesh().n_p2_nodes()
+                     << " values, got " << f.size());
+}
+
+// Sum over elements of element_integral(t), the per-element values computed in parallel and
+// added in element order (deterministic whatever the thread count).
+template <class ElementIntegral>
+Real sum_over_elements(const SurfaceGeometry& geometry, ElementIntegral&& element_integral) {
+  const Index ne = geometry.n_elements();
+  std::vector<Real> partial(static_cast<std::size_t>(ne), 0.0);
+#pragma omp parallel for schedule(static)
+  for (Index t = 0; t < ne; ++t) partial[static_cast<std::size_t>(t)] = element_integral(t);
+  Real total = 0.0;
+  for (Real p : partial) total += p;
+  return total;
+}
+
+}  // namespace
+
+Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
+                            const ModelParameters& parameters) {
+  check_scalar(geometry, phi, "ginzburg_landau_energy");
+  const Real s = parameters.s_tilde();
+  const Real eps = parameters.eps;
+  return sum_over_elements(geometry, [&](Index t) {
+    const auto phi_e = gather(phi, geometry.mesh().p2_nodes(t));
+    Real sum = 0.0;
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const Real value = geometry.tables().p2_values[q].dot(phi_e);
+      const Vec3 grad = g.grad_p2 * phi_e;
+      sum += g.JxW * s * (0.5 * eps * grad.squaredNorm() + double_well(value) / eps);
+    }
+    return sum;
+  });
+}
+
+Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const VecX& H,
+                     const ModelParameters& parameters) {
+  check_scalar(geometry, phi, "helfrich_energy (phi)");
+  check_scalar(geometry, H, "helfrich_energy (H)");
+  return sum_over_elements(geometry, [&](Index t) {
+    const auto dofs = geometry.mesh().p2_nodes(t);
+    const auto phi_e = gather(phi, dofs);
+    const auto H_e = gather(H, dofs);
+    Real sum = 0.0;
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const auto& N = geometry.tables().p2_values[q];
+      const Real phi_q = N.dot(phi_e);
+      const Real dH = N.dot(H_e) - parameters.H0.value(phi_q);
+      sum += geometry.at(t, q).JxW * 0.5 * parameters.k.value(phi_q) * dH * dH;
+    }
+    return sum;
+  });
+}
+
+Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u) {
+  const Index n = geometry.mesh().n_p2_nodes();
+  VESICLE_CHECK(u.size() == 3 * n, "kinetic_energy: expected a blocked (P2)^3 field of "
+                                       << 3 * n << " values, got " << u.size());
+  return sum_over_elements(geometry, [&](Index t) {
+    const auto dofs = geometry.mesh().p2_nodes(t);
+    Eigen::Matrix<double, 6, 3> u_e;
+    for (int a = 0; a < 6; ++a) {
+      for (int c = 0; c < 3; ++c) u_e(a, c) = u[c * n + dofs[a]];
+    }
+    Real sum = 0.0;
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const Vec3 uq = u_e.transpose() * geometry.tables().p2_values[q];
+      sum += geometry.at(t, q).JxW * 0.5 * uq.squaredNorm();
+    }
+    return sum;
+  });
+}
+
+Real integral(const SurfaceGeometry& geometry, const VecX& f) {
+  check_scalar(geometry, f, "integral");
+  return sum_over_elements(geometry, [&](Index t) {
+    const auto f_e = gather(f, geometry.mesh().p2_nodes(t));
+    Real sum = 0.0;
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      sum += geometry.at(t, q).JxW * geometry.tables().p2_values[q].dot(f_e);
+    }
+    return sum;
+  });
+}
+
+Real l2_norm_gradient(const SurfaceGeometry& geometry, const VecX& f) {
+  check_scalar(geometry, f, "l2_norm_gradient");
+  return std::sqrt(sum_over_elements(geometry, [&](Index t) {
+    const auto f_e = gather(f, geometry.mesh().p2_nodes(t));
+    Real sum = 0.0;
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = geometry.at(t, q);
+      sum += g.JxW * (g.grad_p2 * f_e).squaredNorm();
+    }
+    return sum;
+  }));
+}
+
+Real l2_norm(const SurfaceGeometry& geometry, const VecX& f) {
+  check_scalar(geometry, f, "l2_norm");
+  return std::sqrt(sum_over_elements(geometry, [&](Index t) {
+    const auto f_e = gather(f, geometry.mesh().p2_nodes(t));
+    Real sum = 0.0;
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const Real v = geometry.tables().p2_values[q].dot(f_e);
+      sum += geometry.at(t, q).JxW * v * v;
+    }
+    return sum;
+  }));
+}
+
+}  // namespace vesicle

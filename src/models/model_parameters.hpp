@@ -1,0 +1,46 @@
+#pragma once
+// The non-dimensional parameters of MODEL.md 2 and the scheme switches of MODEL.md 3.3.
+#include <cmath>
+
+#include "models/material_functions.hpp"
+
+namespace vesicle {
+
+/// How the shape operator B_h entering beta, the GL normal force and K is computed (MODEL.md 3.3).
+enum class ShapeOperatorMethod {
+  p2_map,           ///< from the second derivatives of the P2 map, per quadrature point
+  projected_normal  ///< B_h = -P grad(Pi_h nu_h), Pi_h the L2 projection onto (P2)^3
+};
+
+/// Which equations are solved (MODEL.md 6).
+enum class ReducedModel {
+  full,                  ///< two-phase fluid deformable surface
+  one_component,         ///< fluid deformable surface, phi constant, no Cahn-Hilliard step
+  stationary_two_phase,  ///< surface Navier-Stokes-Cahn-Hilliard on a fixed surface (u.nu = 0)
+  stationary_one_phase   ///< surface Navier-Stokes on a fixed surface (u.nu = 0)
+};
+
+struct ModelParameters {
+  Real eps = 0.02;    ///< interface width
+  Real m = 1e-3;      ///< mobility
+  Real sigma = 1.0;   ///< line tension
+  Real Re = 3.0;      ///< Reynolds number
+  Real gamma = 0.0;   ///< friction
+  PhaseInterpolation k{0.02, 0.02};  ///< bending stiffness k(phi) (k1 at phi = +1)
+  PhaseInterpolation H0{0.0, 0.0};   ///< spontaneous curvature H0(phi)
+  bool gl_normal_force = true;       ///< include the Ginzburg-Landau normal force (MODEL.md 3.3 b)
+  ShapeOperatorMethod shape_operator = ShapeOperatorMethod::p2_map;
+  ReducedModel model = ReducedModel::full;
+
+  /// Rescaled line tension s~ = 3 / (2 sqrt 2) sigma: the 1D tanh profile of W carries
+  /// energy 2 sqrt 2 / 3 per unit length (MODEL.md 2; the paper's "3/2 sqrt 2" is a typo).
+  Real s_tilde() const { return 3.0 / (2.0 * std::sqrt(2.0)) * sigma; }
+  bool has_phase_field() const {
+    return model == ReducedModel::full || model == ReducedModel::stationary_two_phase;
+  }
+  bool surface_moves() const {
+    return model == ReducedModel::full || model == ReducedModel::one_component;
+  }
+};
+
+}  // namespace vesicle

@@ -1,0 +1,385 @@
+#include "models/surface_flow_step.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "linalg/make_linear_solver.hpp"
+#include "models/material_functions.hpp"
+
+namespace vesicle {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+Real seconds_since(Clock::time_point start) {
+  return std::chrono::duration<Real>(Clock::now() - start).count();
+}
+
+// Field indices of the two layouts.
+constexpr Index kU = 0, kP = 1, kH = 2, kY = 3;  // moving: u, p, H, Y
+constexpr Index kLambda = 2;                     // stationary: u, p, lambda
+
+// Local (element) numbering of the dense element matrix: u (i*6+a), p (c), H/lambda (b), Y.
+constexpr int lu(int i, int a) { return 6 * i + a; }
+constexpr int lp(int c) { return 18 + c; }
+constexpr int lh(int b) { return 21 + b; }
+constexpr int ly(int i, int a) { return 27 + 6 * i + a; }
+constexpr int kLocalMoving = 45;
+constexpr int kLocalStationary = 27;
+// The mesh-only system of relax_mesh: H (b), Y (6 + i*6 + a).
+constexpr int mh(int b) { return b; }
+constexpr int my(int i, int a) { return 6 + 6 * i + a; }
+
+using LocalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
+
+// Values at one quadrature point of a P2 field given by its 6 local nodal values.
+struct ElementField {
+  Eigen::Matrix<double, 6, 1> scalar;
+  Eigen::Matrix<double, 6, 3> vector;  // row a = nodal vector of local node a
+};
+
+Eigen::Matrix<double, 6, 1> gather(const VecX& f, const std::array<Index, 6>& dofs) {
+  Eigen::Matrix<double, 6, 1> v;
+  for (int a = 0; a < 6; ++a) v[a] = f[dofs[a]];
+  return v;
+}
+Eigen::Matrix<double, 6, 3> gather_vector(const VecX& f, Index n, const std::array<Index, 6>& dofs) {
+  Eigen::Matrix<double, 6, 3> v;
+  for (int a = 0; a < 6; ++a) {
+    for (int c = 0; c < 3; ++c) v(a, c) = f[c * n + dofs[a]];
+  }
+  return v;
+}
+
+// The mesh equations (MODEL.md 3.3, last two lines) at one quadrature point:
+//   rows s_c: (Y.nu, s) - tau_u (u.nu, s)     rows Z_(a,i): (H nu, Z) + (grad_C Y, grad_C Z)
+//   rhs Z: -(grad_C X, grad_C Z) = -(P, grad_C Z) = -grad_S phi_a . e_i  (grad_C X = P exactly)
+template <class RowS, class RowZ, class ColH, class ColY>
+void add_mesh_equations(LocalMatrix& L, Eigen::VectorXd& r, const QuadraturePointGeometry& g,
+                        const Eigen::Matrix<double, 6, 1>& N, RowS row_s, RowZ row_z, ColH col_h,
+                        ColY col_y) {
+  const Real w = g.JxW;
+  for (int a = 0; a < 6; ++a) {
+    for (int b = 0; b < 6; ++b) {
+      const Real NN = w * N[a] * N[b];
+      const Real GG = w * g.grad_p2.col(a).dot(g.grad_p2.col(b));
+      for (int i = 0; i < 3; ++i) {
+        L(row_s(a), col_y(i, b)) += NN * g.nu[i];
+        L(row_z(i, a), col_h(b)) += NN * g.nu[i];
+        L(row_z(i, a), col_y(i, b)) += GG;
+      }
+    }
+    for (int i = 0; i < 3; ++i) r[row_z(i, a)] -= w * g.grad_p2(i, a);
+  }
+}
+
+void scatter(SystemMatrix& A, Index t, const std::vector<BlockCoupling>& couplings,
+             const std::vector<int>& field_start, const LocalMatrix& L) {
+  const BlockLayout& layout = A.layout();
+  for (const BlockCoupling& c : couplings) {
+    const int nr = layout.field(c.row_field).space->dofs_per_element();
+    const int nc = layout.field(c.col_field).space->dofs_per_element();
+    const int r0 = field_start[c.row_field] + c.row_component * nr;
+    const int c0 = field_start[c.col_field] + c.col_component * nc;
+    A.add(t, c.row_field, c.row_component, c.col_field, c.col_component,
+          L.block(r0, c0, nr, nc));
+  }
+}
+
+void scatter_rhs(VecX& rhs, const BlockLayout& layout, Index t,
+                 const std::vector<int>& field_start, const Eigen::VectorXd& r) {
+  for (Index f = 0; f < layout.n_fields(); ++f) {
+    const ScalarSpace& space = *layout.field(f).space;
+    const auto dofs = space.element_dofs(t);
+    for (int c = 0; c < layout.field(f).components; ++c) {
+      for (int a = 0; a < space.dofs_per_element(); ++a) {
+        rhs[layout.global(f, c, dofs[a])] +=
+            r[field_start[f] + c * space.dofs_per_element() + a];
+      }
+    }
+  }
+}
+
+std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving) {
+  std::vector<BlockCoupling> c = all_components(layout, kU, kU);
+  auto append = [&c](const std::vector<BlockCoupling>& more) {
+    c.insert(c.end(), more.begin(), more.end());
+  };
+  append(all_components(layout, kU, kP));
+  append(all_components(layout, kP, kU));
+  if (moving) {
+    append(all_components(layout, kU, kH));
+    append(all_components(layout, kH, kU));
+    append(all_components(layout, kH, kY));
+    append(all_components(layout, kY, kH));
+    append(diagonal_components(layout, kY, kY));
+  } else {
+    append(all_components(layout, kU, kLambda));
+    append(all_components(layout, kLambda, kU));
+  }
+  return c;
+}
+
+BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1, bool moving) {
+  if (moving) return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"H", &p2, 1}, {"Y", &p2, 3}});
+  return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"lambda", &p2, 1}});
+}
+
+}  // namespace
+
+SurfaceFlowStep::SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters& parameters,
+                                 std::unique_ptr<LinearSolver> solver)
+    : parameters_(parameters),
+      moving_(parameters.surface_moves()),
+      p2_(mesh, LagrangeOrder::P2),
+      p1_(mesh, LagrangeOrder::P1),
+      layout_(make_layout(p2_, p1_, moving_)),
+      matrix_(layout_, flow_couplings(layout_, moving_)),
+      solver_(std::move(solver)) {
+  VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
+}
+
+void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
+                               const ShapeOperatorField& B, const FlowStepInput& in) {
+  const ModelParameters& par = parameters_;
+  const Index n2 = p2_.n_dofs();
+  const Real tau = in.tau;
+  const Real s = par.s_tilde();
+  const Real eps = par.eps;
+  const bool phase = par.has_phase_field();
+  const bool gl = par.gl_normal_force && phase;
+  const std::vector<BlockCoupling> couplings = flow_couplings(layout_, moving_);
+  const std::vector<int> start = moving_ ? std::vector<int>{0, 18, 21, 27}
+                                         : std::vector<int>{0, 18, 21};
+  const int n_local = moving_ ? kLocalMoving : kLocalStationary;
+  matrix_.set_zero();
+  rhs_ = VecX::Zero(layout_.size());
+  p1_mass_ = VecX::Zero(p1_.n_dofs());
+
+  for_each_element(coloring, [&](Index t) {
+    LocalMatrix L = LocalMatrix::Zero(n_local, n_local);
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(n_local);
+    Eigen::Vector3d p1_local = Eigen::Vector3d::Zero();
+    const auto dofs = p2_.element_dofs(t);
+    const auto phi_e = gather(*in.phi, dofs);
+    const auto mu_e = gather(*in.mu, dofs);
+    const auto uold_e = gather_vector(*in.u_old, n2, dofs);
+    const auto w_e = gather_vector(*in.w, n2, dofs);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const Eigen::Matrix<double, 6, 1>& N = geometry.tables().p2_values[q];
+      const Eigen::Matrix<double, 3, 1>& N1 = geometry.tables().p1_values[q];
+      const auto& G = g.grad_p2;
+      const Real JxW = g.JxW;
+      const Mat3 P = g.P();
+      const Real phi = N.dot(phi_e);
+      const Vec3 grad_phi = G * phi_e;
+      const Real mu = N.dot(mu_e);
+      const Vec3 w = w_e.transpose() * N;
+      const Vec3 u_old = uold_e.transpose() * N;
+      const Mat3& Bm = B.at(t, q);
+      const Real k = par.k.value(phi), dk = par.k.derivative(phi);
+      const Real H0 = par.H0.value(phi), dH0 = par.H0.derivative(phi);
+      const Real trB = Bm.trace();
+      const Real beta = Bm.squaredNorm() - 0.5 * trB * (trB - H0);
+      const Real g_gl = 0.5 * eps * grad_phi.squaredNorm() + double_well(phi) / eps;
+      // f = k (H - H0) = k H + f0; grad f0 = -(H0 k' + k H0') grad phi.
+      const Real f0 = -k * H0;
+      const Vec3 grad_f0 = -(H0 * dk + k * dH0) * grad_phi;
+      const Real normal_rhs_density = gl ? -s * eps * grad_phi.dot(Bm * grad_phi) : 0.0;
+
+      // grad_S(v.nu) for v = phi_a e_i: nu_i grad phi_a - phi_a B e_i (geometric B of the map).
+      Eigen::Matrix<double, 3, 18> grad_vn;
+      for (int i = 0; i < 3; ++i) {
+        for (int a = 0; a < 6; ++a) {
+          grad_vn.col(lu(i, a)) = g.nu[i] * G.col(a) - N[a] * g.B.col(i);
+        }
+      }
+      for (int a = 0; a < 6; ++a) {
+        for (int b = 0; b < 6; ++b) {
+          const Real NN = JxW * N[a] * N[b];
+          const Real GG = JxW * G.col(a).dot(G.col(b));
+          const Real transport = JxW * N[a] * G.col(b).dot(w);
+          for (int i = 0; i < 3; ++i) {
+            // time derivative, friction, advection grad_w u (componentwise)
+            L(lu(i, a), lu(i, b)) += (1.0 / tau + par.gamma) * NN + transport;
+            // (2/Re)(sigma(u), grad_P v) = (1/Re)[P_ij grad phi_a . grad phi_b
+            //                                     + d_j phi_a d_i phi_b]
+            for (int j = 0; j < 3; ++j) {
+              L(lu(i, a), lu(j, b)) +=
+                  (P(i, j) * GG + JxW * G(j, a) * G(i, b)) / par.Re;
+            }
+          }
+        }
+        for (int i = 0; i < 3; ++i) {
+          // pressure -(p, div_P v) and continuity -(div_P u, q), div_P(phi_a e_i) = d_i phi_a
+          for (int c = 0; c < 3; ++c) {
+            const Real d = -JxW * N1[c] * G(i, a);
+            L(lu(i, a), lp(c)) += d;
+            L(lp(c), lu(i, a)) += d;
+          }
+          r[lu(i, a)] += JxW * N[a] * u_old[i] / tau;
+          if (phase) {
+            r[lu(i, a)] += JxW * mu * grad_phi[i] * N[a];  // b_T = mu grad phi
+          }
+          if (moving_) {
+            const int row = lu(i, a);
+            r[row] += JxW * (grad_f0.dot(grad_vn.col(row)) - f0 * beta * N[a] * g.nu[i] +
+                             normal_rhs_density * N[a] * g.nu[i]);
+          }
+        }
+      }
+      if (moving_) {
+        for (int b = 0; b < 6; ++b) {
+          // f = k H: grad(k phi_b) = k grad phi_b + phi_b k' grad phi.
+          const Vec3 grad_kH = k * G.col(b) + N[b] * dk * grad_phi;
+          const Real normal_density = k * beta - (gl ? s * g_gl : 0.0);
+          for (int i = 0; i < 3; ++i) {
+            for (int a = 0; a < 6; ++a) {
+              const int row = lu(i, a);
+              L(row, lh(b)) += JxW * (-grad_kH.dot(grad_vn.col(row)) +
+                                      normal_density * N[b] * N[a] * g.nu[i]);
+              // kinematic row, scaled by tau: (Y.nu, s) - tau (u.nu, s)
+              L(lh(a), lu(i, b)) -= tau * JxW * N[a] * N[b] * g.nu[i];
+            }
+          }
+        }
+        add_mesh_equations(
+            L, r, g, N, [](int a) { return lh(a); }, [](int i, int a) { return ly(i, a); },
+            [](int b) { return lh(b); }, [](int i, int b) { return ly(i, b); });
+      } else {
+        for (int a = 0; a < 6; ++a) {
+          for (int b = 0; b < 6; ++b) {
+            const Real NN = JxW * N[a] * N[b];
+            for (int i = 0; i < 3; ++i) {
+              L(lu(i, a), lh(b)) += NN * g.nu[i];  // (lambda, v.nu)
+              L(lh(b), lu(i, a)) += NN * g.nu[i];  // (u.nu, s) = 0
+            }
+          }
+        }
+        p1_local += JxW * N1;
+      }
+    }
+    scatter(matrix_, t, couplings, start, L);
+    scatter_rhs(rhs_, layout_, t, start, r);
+    if (!moving_) {
+      const auto& tri = p1_.mesh().triangle(t);
+      for (int c = 0; c < 3; ++c) p1_mass_[tri[c]] += p1_local[c];
+    }
+  });
+}
+
+FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
+                                      const ElementColoring& coloring, const ShapeOperatorField& B,
+                                      const FlowStepInput& input) {
+  VESICLE_CHECK(input.phi && input.mu && input.u_old && input.w && input.tau > 0,
+                "surface flow step: incomplete input");
+  FlowStepResult result;
+  auto start = Clock::now();
+  assemble(geometry, coloring, B, input);
+  result.assembly_seconds = seconds_since(start);
+
+  start = Clock::now();
+  VecX x;
+  SolveStats stats;
+  if (moving_) {
+    solver_->factorize(matrix_.matrix());
+    stats = solver_->solve(rhs_, x);
+  } else {
+    // Zero mean pressure by a Lagrange multiplier: [[A, c], [c^T, 0]], c = (0, (1, q), 0).
+    const SparseMatrix& A = matrix_.matrix();
+    const Index n = A.rows();
+    std::vector<Eigen::Triplet<double, Index>> entries;
+    entries.reserve(A.nonZeros() + 2 * p1_mass_.size());
+    for (Index col = 0; col < A.outerSize(); ++col) {
+      for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
+        entries.emplace_back(it.row(), col, it.value());
+      }
+    }
+    const Index p0 = layout_.offset(kP);
+    for (Index i = 0; i < p1_mass_.size(); ++i) {
+      entries.emplace_back(p0 + i, n, p1_mass_[i]);
+      entries.emplace_back(n, p0 + i, p1_mass_[i]);
+    }
+    SparseMatrix augmented(n + 1, n + 1);
+    augmented.setFromTriplets(entries.begin(), entries.end());
+    VecX b = VecX::Zero(n + 1);
+    b.head(n) = rhs_;
+    solver_->factorize(augmented);
+    stats = solver_->solve(b, x);
+    x.conservativeResize(n);
+  }
+  result.solve_seconds = seconds_since(start);
+  result.iterations = stats.iterations;
+  result.relative_residual = stats.relative_residual;
+  VESICLE_CHECK(x.allFinite(), "surface flow step: the solution contains NaN or Inf");
+
+  result.u = x.segment(layout_.offset(kU), layout_.field_size(kU));
+  result.p = x.segment(layout_.offset(kP), layout_.field_size(kP));
+  if (moving_) {
+    result.H = x.segment(layout_.offset(kH), layout_.field_size(kH));
+    result.Y = x.segment(layout_.offset(kY), layout_.field_size(kY));
+  } else {
+    result.lambda = x.segment(layout_.offset(kLambda), layout_.field_size(kLambda));
+  }
+  return result;
+}
+
+namespace {
+
+// One solve of the mesh equations with zero normal motion on the given surface: returns (H, Y).
+std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
+                                           const ElementColoring& coloring, LinearSolver& solver) {
+  const ScalarSpace p2(geometry.mesh(), LagrangeOrder::P2);
+  const BlockLayout layout({{"H", &p2, 1}, {"Y", &p2, 3}});
+  std::vector<BlockCoupling> couplings = all_components(layout, 0, 1);
+  const auto yh = all_components(layout, 1, 0);
+  const auto yy = diagonal_components(layout, 1, 1);
+  couplings.insert(couplings.end(), yh.begin(), yh.end());
+  couplings.insert(couplings.end(), yy.begin(), yy.end());
+  SystemMatrix A(layout, couplings);
+  VecX rhs = VecX::Zero(layout.size());
+  const std::vector<int> start{0, 6};
+  for_each_element(coloring, [&](Index t) {
+    LocalMatrix L = LocalMatrix::Zero(24, 24);
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(24);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      add_mesh_equations(
+          L, r, geometry.at(t, q), geometry.tables().p2_values[q], [](int a) { return mh(a); },
+          [](int i, int a) { return my(i, a); }, [](int b) { return mh(b); },
+          [](int i, int b) { return my(i, b); });
+    }
+    scatter(A, t, couplings, start, L);
+    scatter_rhs(rhs, layout, t, start, r);
+  });
+  solver.factorize(A.matrix());
+  VecX x;
+  solver.solve(rhs, x);
+  return {x.head(p2.n_dofs()), x.tail(3 * p2.n_dofs())};
+}
+
+}  // namespace
+
+MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& coloring,
+                          Real tolerance, int max_iterations) {
+  auto solver = make_linear_solver("umfpack");
+  MeshRelaxation result;
+  for (int it = 0; it < max_iterations; ++it) {
+    auto [H, Y] = solve_mesh_equations(geometry, coloring, *solver);
+    const Points update = to_points(Y);
+    result.H = std::move(H);
+    result.iterations = it + 1;
+    result.last_max_update = update.rowwise().norm().maxCoeff();
+    geometry.move_nodes(update);
+    if (result.last_max_update < tolerance) break;
+  }
+  return result;
+}
+
+VecX discrete_mean_curvature(const SurfaceGeometry& geometry, const ElementColoring& coloring) {
+  auto solver = make_linear_solver("umfpack");
+  return solve_mesh_equations(geometry, coloring, *solver).first;
+}
+
+}  // namespace vesicle

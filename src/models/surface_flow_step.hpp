@@ -1,0 +1,79 @@
+#pragma once
+// Step 2 of the scheme (MODEL.md 3.3, paper Problem 4): surface Navier-Stokes with bending and
+// Ginzburg-Landau forces, coupled implicitly to the mean curvature H and the surface update Y
+// (Barrett-Garcke-Nuernberg redistribution), one linear system for (u, p, H, Y) on S^{n-1}.
+// On a stationary surface (MODEL.md 6) the same momentum and continuity equations are solved
+// with u.nu_h = 0 imposed by a P2 Lagrange multiplier lambda and the mean pressure fixed to zero.
+#include <memory>
+
+#include "assembly/element_coloring.hpp"
+#include "assembly/system_matrix.hpp"
+#include "linalg/linear_solver.hpp"
+#include "models/model_parameters.hpp"
+#include "models/shape_operator.hpp"
+#include "models/surface_fields.hpp"
+
+namespace vesicle {
+
+/// Inputs of one flow step, all nodal values on the current surface S^{n-1}.
+struct FlowStepInput {
+  const VecX* phi = nullptr;    ///< phi^n (P2); constant phase if the model has none
+  const VecX* mu = nullptr;     ///< mu^n (P2)
+  const VecX* u_old = nullptr;  ///< u^{n-1} (P2)^3 blocked
+  const VecX* w = nullptr;      ///< relative velocity w^{n-1} = u^{n-1} - Y^{n-1}/tau, blocked
+  Real tau = 0;
+};
+
+/// Result of one flow step.
+struct FlowStepResult {
+  VecX u, p, H, Y;  ///< H and Y are empty on a stationary surface
+  VecX lambda;      ///< normal-velocity multiplier (stationary surface only)
+  int iterations = 0;
+  Real relative_residual = 0;
+  Real assembly_seconds = 0, solve_seconds = 0;
+};
+
+/// Owns the block layout, the fixed sparsity pattern and the solver of the flow system of one
+/// mesh (the mesh must outlive it). Each solve() assembles on the given surface geometry.
+class SurfaceFlowStep {
+ public:
+  SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters& parameters,
+                  std::unique_ptr<LinearSolver> solver);
+
+  FlowStepResult solve(const SurfaceGeometry& geometry, const ElementColoring& coloring,
+                       const ShapeOperatorField& B, const FlowStepInput& input);
+
+  const BlockLayout& layout() const { return layout_; }
+
+ private:
+  void assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
+                const ShapeOperatorField& B, const FlowStepInput& input);
+
+  ModelParameters parameters_;
+  bool moving_;
+  ScalarSpace p2_, p1_;
+  BlockLayout layout_;  // u, p, H, Y (moving) or u, p, lambda (stationary)
+  SystemMatrix matrix_;
+  VecX rhs_;
+  VecX p1_mass_;  // (1, q) for the zero-mean pressure constraint (stationary only)
+  std::unique_ptr<LinearSolver> solver_;
+};
+
+/// Pre-relaxation of the initial P2 mesh (MODEL.md 3.3 "First step"): solves the curvature and
+/// redistribution equations with zero normal motion,
+///   (Y.nu, s) = 0,   (H nu, Z) + (grad_C Y, grad_C Z) = -(grad_C X, grad_C Z),
+/// moves the nodes by Y and repeats until max |Y| < tolerance or max_iterations. Returns H of
+/// the last solve (the initial mean curvature H^0) and reports the iterations and final max |Y|.
+struct MeshRelaxation {
+  VecX H;
+  int iterations = 0;
+  Real last_max_update = 0;
+};
+MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& coloring,
+                          Real tolerance, int max_iterations);
+
+/// The curvature identity alone (MODEL.md 3.3, 7): the solution H of the mesh equations above
+/// on a fixed surface (one solve of relax_mesh, nodes not moved).
+VecX discrete_mean_curvature(const SurfaceGeometry& geometry, const ElementColoring& coloring);
+
+}  // namespace vesicle

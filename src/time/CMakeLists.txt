@@ -1,0 +1,7 @@
+add_library(vesicle_time STATIC
+  run_loop.cpp
+  simulation.cpp
+  simulation_output.cpp
+  step_diagnostics.cpp
+)
+target_link_libraries(vesicle_time PUBLIC vesicle_models vesicle_io)

@@ -1,0 +1,78 @@
+#pragma once
+// The coupled time stepping of MODEL.md 3.4: on S^{n-1}, (1) Cahn-Hilliard for (phi^n, mu^n),
+// (2) flow + bending + surface update for (u^n, p^n, H^n, Y^n); (3) move all P2 nodes by Y^n;
+// (4) lift every field by keeping its nodal values. Reads top-down: initialize(), step().
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "assembly/element_coloring.hpp"
+#include "models/cahn_hilliard_step.hpp"
+#include "models/surface_flow_step.hpp"
+#include "time/step_diagnostics.hpp"
+
+namespace vesicle {
+
+enum class InitialPhase { phi0, phi1, constant };
+
+/// Everything a simulation needs besides the surface (the surface comes from cli/ or a test).
+struct SimulationSettings {
+  ModelParameters model;
+  InitialPhase initial_phase = InitialPhase::phi0;
+  Real alpha = 100;            ///< phi0 = tanh(alpha x)
+  Real beta = 100;             ///< phi1 Gaussian width parameter
+  int n_gaussians = 0;         ///< phi1: N (N+1 Gaussians); 0 = smallest N with equal areas
+  std::uint64_t seed = 1;      ///< phi1 centres
+  Real phi_constant = 0;       ///< constant phase (and the phase of one-component models)
+  Real initial_rotation = 0;   ///< omega of an initial rigid rotation u0 = omega e_z x x
+  Real tau = 1e-3;
+  int quadrature_degree = 8;
+  std::string linear_solver = "umfpack";
+  Real relax_tolerance = 1e-10;   ///< pre-relaxation stops when max |Y| < this
+  int relax_max_iterations = 100;
+};
+
+class Simulation {
+ public:
+  /// Takes the initial surface (P2 nodes on the exact surface). Nothing is solved yet.
+  Simulation(SurfaceMeshData surface, SimulationSettings settings);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Pre-relaxes the mesh of a moving surface (MODEL.md 3.3 "First step"), sets the initial
+  /// fields on the relaxed nodes and measures step 0.
+  const StepDiagnostics& initialize();
+  /// One time step of MODEL.md 3.4. Throws vesicle::Error if a solve fails or a field is not
+  /// finite; the state is then that of the last good step.
+  const StepDiagnostics& step();
+
+  const StepDiagnostics& diagnostics() const { return diagnostics_; }
+  const SurfaceGeometry& geometry() const { return *geometry_; }
+  const TriangleMesh& mesh() const { return surface_.mesh; }
+  const SurfaceFields& fields() const { return fields_; }
+  const ShapeOperatorField& shape_operator() const { return *B_; }
+  const SimulationSettings& settings() const { return settings_; }
+  Real time() const { return t_; }
+  Index step_count() const { return step_; }
+  /// Pre-relaxation iterations and the number of Gaussians used for phi1 (0 otherwise).
+  int relaxation_iterations() const { return relaxation_iterations_; }
+  int n_gaussians() const { return n_gaussians_; }
+
+ private:
+  SurfaceMeshData surface_;
+  SimulationSettings settings_;
+  std::unique_ptr<SurfaceGeometry> geometry_;
+  ElementColoring coloring_;
+  std::unique_ptr<ShapeOperatorField> B_;
+  std::unique_ptr<CahnHilliardStep> cahn_hilliard_;
+  std::unique_ptr<SurfaceFlowStep> flow_;
+  SurfaceFields fields_;
+  VecX w_;  ///< w^{n-1} = u^{n-1} - Y^{n-1}/tau
+  StepDiagnostics diagnostics_;
+  Real t_ = 0;
+  Index step_ = 0;
+  int relaxation_iterations_ = 0;
+  int n_gaussians_ = 0;
+};
+
+}  // namespace vesicle

@@ -1,0 +1,43 @@
+#pragma once
+// What a run writes to its output folder: diagnostics.csv (one row per step, streamed), and a
+// VTU per output step collected in fields.pvd (ParaView).
+#include <filesystem>
+#include <memory>
+
+#include "io/csv_writer.hpp"
+#include "io/pvd_writer.hpp"
+#include "time/simulation.hpp"
+
+namespace vesicle {
+
+class SimulationOutput {
+ public:
+  /// Creates `directory` if needed and starts diagnostics.csv and fields.pvd there.
+  /// output_interval: write fields every that many steps (and at step 0); 0 = never.
+  SimulationOutput(std::filesystem::path directory, int output_interval);
+
+  /// Appends the diagnostics row of the simulation's current step and, on output steps
+  /// (every output_interval steps, and step 0), its fields.
+  void record(const Simulation& simulation);
+  /// Writes the fields of the current step unless they were already written (the final step).
+  void record_fields_if_missing(const Simulation& simulation);
+
+  const std::filesystem::path& directory() const { return directory_; }
+  Index vtu_count() const { return static_cast<Index>(pvd_.entries().size()); }
+
+ private:
+  void write_fields(const Simulation& simulation);
+
+  std::filesystem::path directory_;
+  int output_interval_;
+  CsvWriter diagnostics_;
+  PvdWriter pvd_;
+  Index last_field_step_ = -1;
+};
+
+/// Writes the fields of the simulation's current state to a .vtu file: phi, mu, u, P u (the
+/// tangential velocity), |P u|, u.nu, p (P1, interpolated to the edge nodes), H, K and the
+/// normal nu (K and nu averaged at each node over its elements).
+void write_simulation_vtu(const std::filesystem::path& path, const Simulation& simulation);
+
+}  // namespace vesicle

@@ -1,0 +1,48 @@
+#pragma once
+// The per-step diagnostics of MODEL.md 4 (one row of diagnostics.csv).
+#include <string>
+#include <vector>
+
+#include "geometry/surface_geometry.hpp"
+#include "models/model_parameters.hpp"
+#include "models/shape_operator.hpp"
+#include "models/surface_fields.hpp"
+
+namespace vesicle {
+
+/// Everything reported per step. Energies and geometric quantities are evaluated on S^n with
+/// the lifted fields; the dissipation D^n and ||div_P u^n|| on S^{n-1}, where step n was solved.
+struct StepDiagnostics {
+  Index step = 0;
+  Real t = 0, tau = 0;
+  Real E_K = 0, E_GL = 0, E_H = 0, E_total = 0;
+  Real dissipation = 0;      ///< D^n = (2/Re)||sigma(u)||^2 + gamma ||u||^2 + m ||grad mu||^2
+  Real energy_residual = 0;  ///< r^n = (E^n - E^{n-1})/tau + D^n (MODEL.md 3.3)
+  Real area = 0, volume = 0, phi_integral = 0;
+  Real div_u_l2 = 0;         ///< ||div_P u^n||_{L2(S^{n-1})}
+  Real u_normal_l2 = 0;      ///< ||u^n . nu||_{L2(S^{n-1})}
+  Real K_min = 0, K_max = 0; ///< Gaussian curvature of B_h over the quadrature points
+  Real H_min = 0, H_max = 0; ///< nodal values of the mean curvature unknown H_h
+  Real trB_minus_H_l2 = 0;   ///< ||tr B_h - H_h||_{L2}
+  Real H_int_phase_minus = 0, H_int_phase_plus = 0;    ///< int_{phi<0} H_h, int_{phi>0} H_h
+  Real H_mean_phase_minus = 0, H_mean_phase_plus = 0;  ///< the same divided by the phase areas
+  Real min_angle = 0;        ///< smallest angle of the vertex triangulation, degrees
+  int ch_iterations = 0, flow_iterations = 0;
+  Real ch_assembly_s = 0, ch_solve_s = 0, flow_assembly_s = 0, flow_solve_s = 0, step_s = 0;
+
+  static std::vector<std::string> columns();
+  std::vector<double> values() const;
+};
+
+/// Fills the quantities of `d` that live on the surface S^n: energies, area, volume, phi
+/// integral, K, H, tr B - H, per-phase curvature, minimum angle.
+void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
+                   const SurfaceFields& fields, const ModelParameters& parameters,
+                   StepDiagnostics& d);
+
+/// The quantities of step n measured on S^{n-1} (before the nodes move): D^n, ||div_P u^n||,
+/// ||u^n . nu||.
+void measure_dissipation(const SurfaceGeometry& geometry, const SurfaceFields& fields,
+                         const ModelParameters& parameters, StepDiagnostics& d);
+
+}  // namespace vesicle

@@ -1,0 +1,154 @@
+// The flow step (MODEL.md 3.3) and its stationary reduction against the exact solutions and
+// invariants of MODEL.md 7.
+#include "models/surface_flow_step.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/observed_order.hpp"
+#include "linalg/make_linear_solver.hpp"
+#include "mesh/icosphere.hpp"
+#include "models/material_functions.hpp"
+
+namespace vesicle {
+namespace {
+
+struct Sphere {
+  explicit Sphere(int level, int quadrature_degree = 8)
+      : data(make_icosphere(level)),
+        geometry(data.mesh, data.nodes, triangle_quadrature(quadrature_degree)),
+        coloring(data.mesh) {}
+  SurfaceMeshData data;
+  SurfaceGeometry geometry;
+  ElementColoring coloring;
+  Index n2() const { return data.mesh.n_p2_nodes(); }
+};
+
+// L2 norm of u.nu_h over the surface, and of |u|.
+std::pair<Real, Real> normal_and_total(const SurfaceGeometry& geometry, const VecX& u) {
+  const Index n = geometry.mesh().n_p2_nodes();
+  Real normal = 0, total = 0;
+  for (Index t = 0; t < geometry.n_elements(); ++t) {
+    const auto dofs = geometry.mesh().p2_nodes(t);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const auto& g = geometry.at(t, q);
+      Vec3 uq = Vec3::Zero();
+      for (int a = 0; a < 6; ++a) uq += geometry.tables().p2_values[q][a] * node_vector(u, n, dofs[a]);
+      normal += g.JxW * std::pow(uq.dot(g.nu), 2);
+      total += g.JxW * uq.squaredNorm();
+    }
+  }
+  return {std::sqrt(normal), std::sqrt(total)};
+}
+
+// A sphere with constant phi and H0 = 0 is an equilibrium: the Helfrich force vanishes
+// (beta = |B|^2 - H^2/2 = 0, grad H = 0) and the GL normal force s~ W(phi)/eps H nu is carried by
+// the constant pressure p = s~ W(phi)/eps.
+TEST(SurfaceFlowStep, SphereWithConstantPhaseIsAnEquilibrium) {
+  Sphere s(3);
+  MeshRelaxation relaxed = relax_mesh(s.geometry, s.coloring, 1e-12, 20);
+  ModelParameters par;
+  par.Re = 1.0;
+  par.k = {0.1, 0.1};
+  const Real c = 0.5;
+  const VecX phi = VecX::Constant(s.n2(), c);
+  const VecX mu = VecX::Constant(s.n2(), par.s_tilde() * double_well_derivative(c) / par.eps);
+  const VecX zero = VecX::Zero(3 * s.n2());
+  SurfaceFlowStep step(s.data.mesh, par, make_linear_solver("umfpack"));
+  const ShapeOperatorField B(s.geometry, s.coloring, par.shape_operator);
+  const FlowStepResult r = step.solve(s.geometry, s.coloring, B, {&phi, &mu, &zero, &zero, 1e-3});
+  const Real p_exact = par.s_tilde() * double_well(c) / par.eps;
+  const Real p_mean = r.p.mean();
+  std::printf("relaxation %d iterations, last update %.2e; p mean %.6f exact %.6f, max |u| %.3e\n",
+              relaxed.iterations, relaxed.last_max_update, p_mean, p_exact,
+              to_points(r.u).rowwise().norm().maxCoeff());
+  EXPECT_NEAR(p_mean, p_exact, 1e-3 * p_exact);
+  EXPECT_LT((r.p.array() - p_exact).abs().maxCoeff(), 1e-2 * p_exact);
+  // Nothing moves normally: u is of the size of the discretization error of the force balance.
+  const auto [normal, total] = normal_and_total(s.geometry, r.u);
+  EXPECT_LT(normal, 1e-3);
+  EXPECT_LT(total, 1e-3);
+}
+
+// The stationary sphere keeps a rigid rotation u = omega e_z x x (gamma = 0) with pressure
+// p = -omega^2 z^2 / 2 + c, and with friction it decays by 1/(1 + gamma tau) per step.
+class RigidRotation : public ::testing::TestWithParam<Real> {};
+
+TEST_P(RigidRotation, IsKeptOnTheStationarySphere) {
+  const Real gamma = GetParam();
+  Sphere s(3);
+  ModelParameters par;
+  par.model = ReducedModel::stationary_one_phase;
+  par.Re = 1.0;
+  par.gamma = gamma;
+  const Real omega = 1.0, tau = 0.01;
+  const Index n = s.n2();
+  VecX u(3 * n);
+  for (Index i = 0; i < n; ++i) {
+    const Vec3 x = s.data.nodes.row(i).transpose();
+    const Vec3 v = omega * Vec3::UnitZ().cross(x);
+    for (int c = 0; c < 3; ++c) u[c * n + i] = v[c];
+  }
+  const VecX u0 = u;
+  const VecX phi = VecX::Zero(n), mu = VecX::Zero(n);
+  SurfaceFlowStep step(s.data.mesh, par, make_linear_solver("umfpack"));
+  const ShapeOperatorField B(s.geometry, s.coloring, par.shape_operator);
+  FlowStepResult r;
+  const int steps = 10;
+  for (int k = 0; k < steps; ++k) {
+    r = step.solve(s.geometry, s.coloring, B, {&phi, &mu, &u, &u, tau});
+    u = r.u;
+  }
+  const Real decay = std::pow(1.0 + gamma * tau, -steps);
+  const Real error = (u - decay * u0).norm() / (decay * u0.norm());
+  // Pressure against the centripetal balance -omega^2 z^2/2 + omega^2/6 (zero mean), scaled by
+  // the last step's advection (grad u^n) w with u^n = d^steps u0, w = d^(steps-1) u0, d = 1/(1+gamma tau).
+  const Real scale = std::pow(1.0 + gamma * tau, -(2 * steps - 1));
+  Real p_error = 0;
+  for (Index v = 0; v < s.data.mesh.n_vertices(); ++v) {
+    const Real z = s.data.nodes(v, 2);
+    p_error = std::max(p_error,
+                       std::abs(r.p[v] - scale * omega * omega * (-z * z / 2 + 1.0 / 6.0)));
+  }
+  const auto [normal, total] = normal_and_total(s.geometry, u);
+  std::printf("gamma %.2f: relative velocity error %.3e, max pressure error %.3e, |u.nu| %.2e\n",
+              gamma, error, p_error, normal);
+  EXPECT_LT(error, 5e-3);
+  EXPECT_LT(p_error, 2e-2);
+  EXPECT_LT(normal, 1e-3 * total);
+}
+
+INSTANTIATE_TEST_SUITE_P(Friction, RigidRotation, ::testing::Values(0.0, 2.0));
+
+// The weak curvature identity alone: H from (H nu, Z) + (grad Y, grad Z) = -(grad X, grad Z),
+// (Y.nu, s) = 0 on a fixed sphere converges to H = -2.
+TEST(CurvatureIdentity, ConvergesToTheSphereCurvature) {
+  std::vector<Real> h, error;
+  for (int level = 1; level <= 4; ++level) {
+    Sphere s(level);
+    const VecX H = discrete_mean_curvature(s.geometry, s.coloring);
+    Real e2 = 0;
+    for (Index t = 0; t < s.geometry.n_elements(); ++t) {
+      const auto dofs = s.data.mesh.p2_nodes(t);
+      for (Index q = 0; q < s.geometry.n_quadrature_points(); ++q) {
+        Real Hq = 0;
+        for (int a = 0; a < 6; ++a) Hq += s.geometry.tables().p2_values[q][a] * H[dofs[a]];
+        e2 += s.geometry.at(t, q).JxW * std::pow(Hq + 2.0, 2);
+      }
+    }
+    Real hmax = 0;
+    for (const auto& e : s.data.mesh.edges()) {
+      hmax = std::max(hmax, (s.data.nodes.row(e[0]) - s.data.nodes.row(e[1])).norm());
+    }
+    h.push_back(hmax);
+    error.push_back(std::sqrt(e2));
+    std::printf("level %d h %.4e ||H_h + 2|| %.4e\n", level, hmax, error.back());
+  }
+  const Real order = observed_orders(h, error).back();
+  std::printf("observed order %.2f\n", order);
+  EXPECT_GT(order, 1.8);
+}
+
+}  // namespace
+}  // namespace vesicle
