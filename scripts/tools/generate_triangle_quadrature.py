@@ -4,8 +4,10 @@
 
 Usage (Debian python3 with numpy and mpmath: apt-get install python3-numpy python3-mpmath):
 
-    /usr/bin/python3 scripts/tools/generate_triangle_quadrature.py --max-degree 20 \
+    /usr/bin/python3 scripts/tools/generate_triangle_quadrature.py \
         --output src/fe/triangle_quadrature_tables.cpp
+
+(about 10 minutes on one core; the progress and the checks of every rule go to stderr).
 
 Method
 ------
@@ -18,22 +20,30 @@ barycentric coordinates (l0, l1, l2), with reference coordinates (xi, eta) = (l1
 exact to degree d iff it integrates the S3-invariant polynomials of degree <= d, whose number is
 #{(i, j): 2i + 3j <= d}. For each degree we take the orbit structures with the target point count
 (the known minima of Xiao & Gimbutas 2010 / Witherden & Vincent 2015; the count is only a search
-target, the numbers are computed here) whose number of unknowns n0 + 2 n1 + 3 n2 equals the
-number of invariant moment equations, and:
-  1. solve the moment equations from many random starts by Levenberg-Marquardt in double
-     precision, with an orthonormal (Dubiner) basis of all polynomials of degree <= d so that the
-     equations are well conditioned;
+target, the numbers are computed here) and at least as many unknowns n0 + 2 n1 + 3 n2 as
+invariant moment equations (square systems first; if none works, a few more points), and:
+  1. solve the moment equations from random starts by Levenberg-Marquardt in double precision,
+     with an orthonormal (Dubiner) basis of all polynomials of degree <= d so that the equations
+     are well conditioned, by variable projection (the weights are the linear least-squares
+     solution for the current points) and with the points parametrized to stay inside the
+     triangle (a = sigmoid(z) / 2 for S21, (a, b, c) = softmax(z1, z2, 0) for S111);
   2. keep the solutions with all weights positive and all points strictly inside the triangle
-     (and no two orbits merging);
-  3. refine the chosen solution by Newton's method in 50-digit arithmetic (mpmath) on the exact
+     (and no orbit degenerating or two orbits merging);
+  3. refine the chosen solution by Gauss-Newton in 60-digit arithmetic (mpmath) on the exact
      monomial moments  int xi^i eta^j = i! j! / (i + j + 2)!  until the update is below 1e-40;
-  4. round to double and check every monomial of degree <= d to 1e-15 relative, and that some
-     monomial of degree d + 1 is not integrated (the degree claim is tight).
+  4. round to double and check, in exact arithmetic on the rounded values, every monomial of
+     degree <= d to 5e-15 relative, and that some monomial of degree d + 1 is not integrated
+     (the degree claim is tight).
 Among several admissible solutions of one structure, the one with the most balanced weights
 (largest min weight / max weight) is kept. The random generator is seeded, so the output is
 reproducible. Degree 3 has no fully symmetric positive interior rule with fewer than 6 points
 (the 4-point centroid + S21 rule has a negative weight, found and rejected by the search), so it
 is served by the 6-point degree-4 rule.
+
+Limit: the random search succeeds for about 1 start in 40 at degree 15, 1 in 150 at degree 17
+and fewer than 1 in 150 at degree 18, so the default stops at degree 17. --max-degree up to 20
+is accepted (TARGET_POINTS lists the targets up to 20) but needs many more starts (--trials);
+a better search (node elimination, Xiao & Gimbutas) would be the way to go further.
 """
 import argparse
 import math
@@ -431,7 +441,7 @@ def find_rule(d, rng, max_trials, wanted, log):
                     rejected += 1
                     continue
                 found.setdefault(canonical_key(st, theta), theta)
-                if len(found) >= wanted or trial + 1 >= max_trials // 4:
+                if len(found) >= wanted or trial + 1 >= 200:
                     break
             log(f"degree {d:2d}: structure {shape} ({n_points} points, {n_eq} equations): "
                 f"{len(found)} admissible solutions, {rejected} rejected, {trial + 1} trials")
@@ -488,8 +498,8 @@ def emit_cpp(rules, command):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--min-degree", type=int, default=1, help="(exploration only)")
-    ap.add_argument("--max-degree", type=int, default=20)
-    ap.add_argument("--trials", type=int, default=400, help="random starts per orbit structure")
+    ap.add_argument("--max-degree", type=int, default=17)
+    ap.add_argument("--trials", type=int, default=1500, help="random starts per orbit structure")
     ap.add_argument("--solutions", type=int, default=3,
                     help="stop a structure after this many distinct admissible solutions")
     ap.add_argument("--seed", type=int, default=20240601)

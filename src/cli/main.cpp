@@ -2,6 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cli/config_command.hpp"
+#include "cli/mesh_command.hpp"
+#include "cli/run_command.hpp"
 #include "cli/verify_command.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
@@ -10,11 +13,17 @@ int main(int argc, char** argv) {
   CLI::App app{"vesicle: two-phase fluid deformable surfaces by surface finite elements"};
   app.set_version_flag("--version", vesicle::version);
   app.require_subcommand(1);
+  vesicle::cli::add_run_command(app);
   vesicle::cli::add_verify_command(app);
+  vesicle::cli::add_mesh_command(app);
+  vesicle::cli::add_config_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const vesicle::cli::RunInterrupted&) {
+    std::cerr << "vesicle: interrupted; results so far are written\n";
+    return 130;
   } catch (const vesicle::Error& e) {
     std::cerr << "vesicle: error: " << e.what() << "\n";
     return 1;

@@ -48,6 +48,7 @@ ConfigSchema make_simulation_schema() {
   s.declare_integer("n_gaussians", 0,    R::at_least(0),       "", "number of Gaussians of phi1 (N + 1 in MODEL.md 5); 0 = the smallest giving phi1 > 0 on half the area (reported)");
   s.declare_integer("seed",        1,    R::at_least(0),       "", "seed of the std::mt19937_64 drawing the Gaussian centres of phi1");
   s.declare_real   ("phi_constant", 1.0, R::closed(-1, 1),     "1", "phi for initial_phase = constant and for the one-phase models (one_component, stationary_one_phase)");
+  s.declare_real   ("initial_rotation", 0.0, R::any(),         "1", "angular velocity omega of an initial rigid rotation u0 = omega e_z x x (0: start at rest)");
 
   s.begin_group("time");
   s.declare_real   ("tau",         1e-3, R::greater_than(0),   "1", "time step");
@@ -68,11 +69,11 @@ ConfigSchema make_simulation_schema() {
                     "B_h from the P2 map's second derivatives, or -P grad of the L2-projected P2 normal (MODEL.md 3.3)");
   s.declare_integer("quadrature_degree", 8, R::closed(1, 12),  "", "exact degree of the triangle quadrature rule (>= 8 advised, MODEL.md 3.1)");
   s.declare_integer("pre_relax_steps", 100, R::at_least(0),    "", "at most this many mesh relaxation solves (u = 0, no normal motion) before step 1; 0 = no pre-relaxation");
-  s.declare_real   ("pre_relax_tol", 1e-10, R::greater_than(0), "1", "pre-relaxation stops once the largest node displacement of a solve is below this");
+  s.declare_real   ("pre_relax_tol", 1e-5, R::greater_than(0), "1", "pre-relaxation stops once the largest node displacement of a solve is below this times the longest edge");
 
   s.begin_group("linear solver");
-  s.declare_choice ("linear_solver", "umfpack", {"umfpack", "sparselu"},
-                    "sparse direct solver of each step's linear systems: SuiteSparse UMFPACK or Eigen SparseLU");
+  s.declare_choice ("linear_solver", "lagged_umfpack", {"lagged_umfpack", "lagged_sparselu", "umfpack", "sparselu"},
+                    "solver of each step's linear systems: GMRES preconditioned by an earlier UMFPACK (or SparseLU) factorization, refactorized when GMRES slows down; or a fresh direct factorization every step");
   // clang-format on
 
   s.add_check("torus_r < torus_R (an embedded torus)", [](const Config& c) {

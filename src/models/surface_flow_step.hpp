@@ -44,6 +44,9 @@ class SurfaceFlowStep {
                        const ShapeOperatorField& B, const FlowStepInput& input);
 
   const BlockLayout& layout() const { return layout_; }
+  /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
+  const SparseMatrix& matrix() const { return matrix_.matrix(); }
+  const VecX& rhs() const { return rhs_; }
 
  private:
   void assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,

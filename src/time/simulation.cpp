@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "linalg/make_linear_solver.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/material_functions.hpp"
 
@@ -34,8 +35,11 @@ const StepDiagnostics& Simulation::initialize() {
   const ModelParameters& par = settings_.model;
   const Index n = surface_.mesh.n_p2_nodes();
   if (par.surface_moves()) {
-    const MeshRelaxation relaxed = relax_mesh(*geometry_, coloring_, settings_.relax_tolerance,
-                                              settings_.relax_max_iterations);
+    // The node updates of the relaxation shrink slowly (P2 BGN is a heuristic, MODEL.md 3.3):
+    // stop once they are a small fraction of the mesh size.
+    const Real h = mesh_quality(surface_.mesh, geometry_->nodes()).max_edge_length;
+    const MeshRelaxation relaxed = relax_mesh(
+        *geometry_, coloring_, settings_.relax_tolerance * h, settings_.relax_max_iterations);
     relaxation_iterations_ = relaxed.iterations;
     fields_.H = relaxed.H;
     fields_.Y = VecX::Zero(3 * n);

@@ -28,7 +28,7 @@ struct SimulationSettings {
   Real tau = 1e-3;
   int quadrature_degree = 8;
   std::string linear_solver = "umfpack";
-  Real relax_tolerance = 1e-10;   ///< pre-relaxation stops when max |Y| < this
+  Real relax_tolerance = 1e-5;    ///< pre-relaxation stops when max |Y| < this times max edge
   int relax_max_iterations = 100;
 };
 

@@ -1,0 +1,84 @@
+#include "cli/simulation_setup.hpp"
+
+#include "common/error.hpp"
+#include "io/mesh_reader.hpp"
+#include "mesh/ellipsoid.hpp"
+#include "mesh/icosphere.hpp"
+#include "mesh/torus.hpp"
+
+namespace vesicle::cli {
+
+namespace {
+
+SurfaceMeshData make_surface(const Config& c) {
+  const std::string& kind = c.get_string("surface");
+  const int level = static_cast<int>(c.get_int("level"));
+  if (kind == "icosphere") return make_icosphere(level, c.get_real("radius"));
+  if (kind == "ellipsoid") {
+    return make_ellipsoid(level, c.get_real("ellipsoid_a"), c.get_real("ellipsoid_b"),
+                          c.get_real("ellipsoid_c"));
+  }
+  if (kind == "torus") {
+    return make_torus(c.get_real("torus_R"), c.get_real("torus_r"),
+                      static_cast<int>(c.get_int("torus_n_major")),
+                      static_cast<int>(c.get_int("torus_n_minor")));
+  }
+  return read_mesh(c.get_string("mesh_file"));
+}
+
+ReducedModel reduced_model(const std::string& name) {
+  if (name == "one_component") return ReducedModel::one_component;
+  if (name == "stationary_two_phase") return ReducedModel::stationary_two_phase;
+  if (name == "stationary_one_phase") return ReducedModel::stationary_one_phase;
+  return ReducedModel::full;
+}
+
+InitialPhase initial_phase(const std::string& name) {
+  if (name == "phi1") return InitialPhase::phi1;
+  if (name == "constant") return InitialPhase::constant;
+  return InitialPhase::phi0;
+}
+
+}  // namespace
+
+SimulationSetup make_simulation_setup(const Config& c) {
+  SimulationSetup setup{make_surface(c), {}, {}, static_cast<int>(c.get_int("output_interval"))};
+  ModelParameters& m = setup.settings.model;
+  m.eps = c.get_real("eps");
+  m.m = c.get_real("m");
+  m.sigma = c.get_real("sigma");
+  m.Re = c.get_real("Re");
+  m.gamma = c.get_real("gamma");
+  m.k = {c.get_real("k1"), c.get_real("k2")};
+  m.H0 = {c.get_real("H0_1"), c.get_real("H0_2")};
+  m.gl_normal_force = c.get_bool("gl_normal_force");
+  m.shape_operator = c.get_string("shape_operator") == "projected_normal"
+                         ? ShapeOperatorMethod::projected_normal
+                         : ShapeOperatorMethod::p2_map;
+  m.model = reduced_model(c.get_string("model"));
+
+  SimulationSettings& s = setup.settings;
+  s.initial_phase = initial_phase(c.get_string("initial_phase"));
+  s.alpha = c.get_real("alpha");
+  s.beta = c.get_real("beta");
+  s.n_gaussians = static_cast<int>(c.get_int("n_gaussians"));
+  s.seed = static_cast<std::uint64_t>(c.get_int("seed"));
+  s.phi_constant = c.get_real("phi_constant");
+  s.initial_rotation = c.get_real("initial_rotation");
+  s.tau = c.get_real("tau");
+  s.quadrature_degree = static_cast<int>(c.get_int("quadrature_degree"));
+  s.linear_solver = c.get_string("linear_solver");
+  s.relax_max_iterations = static_cast<int>(c.get_int("pre_relax_steps"));
+  s.relax_tolerance = c.get_real("pre_relax_tol");
+
+  StopCriteria& stop = setup.stop;
+  const Real t_end = c.get_real("t_end");
+  stop.t_end = t_end > 0 ? t_end : c.get_real("t_max");
+  stop.max_steps = c.get_int("max_steps");
+  stop.K0 = c.get_real("K0");
+  stop.kinetic_tolerance = c.get_real("equilibrium_kinetic_tol");
+  stop.energy_rate_tolerance = c.get_real("equilibrium_energy_rate_tol");
+  return setup;
+}
+
+}  // namespace vesicle::cli
