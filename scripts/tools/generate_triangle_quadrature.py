@@ -85,11 +85,12 @@ class Structure:
     xi = x0 + Dx @ theta, eta = y0 + Dy @ theta, weights = Dw @ theta (one row per point).
     """
 
-    def __init__(self, n0, n1, n2, one=1.0):
+    def __init__(self, n0, n1, n2):
         self.shape = (n0, n1, n2)
         self.n_params = n0 + 2 * n1 + 3 * n2
         self.n_points = n0 + 3 * n1 + 6 * n2
         rows = []  # per point: (x const, {param: coef}), (y const, {param: coef}), weight param
+        one = Fraction(1)  # exact constants, converted to the working precision in matrices()
         p = 0
         for _ in range(n0):
             third = one / 3
@@ -119,8 +120,8 @@ class Structure:
         Dy = [[zero] * m for _ in range(n)]
         Dw = [[zero] * m for _ in range(n)]
         for k, ((xc, xl), (yc, yl), w) in enumerate(self.rows):
-            x0[k] = xc * one
-            y0[k] = yc * one
+            x0[k] = one * Fraction(xc).numerator / Fraction(xc).denominator
+            y0[k] = one * Fraction(yc).numerator / Fraction(yc).denominator
             for q, c in xl.items():
                 Dx[k][q] = c * one
             for q, c in yl.items():
@@ -369,13 +370,18 @@ def refine_mp(structure, theta, d, dps=60, max_iter=30):
                         if Dy[k][q]:
                             s += w[k] * dvy[k] * Dy[k][q]
                     J[row, q] = s * scale
-            # Gauss-Newton step; the tiny shift makes it the minimum-norm step when the structure
-            # has more unknowns than independent equations (and is negligible otherwise).
-            A = J.T * J
-            mu = mpmath.mpf(10) ** (-(dps - 10)) * max(A[q, q] for q in range(m))
-            for q in range(m):
-                A[q, q] += mu
-            step = mpmath.lu_solve(A, -(J.T * R))
+            # Minimum-norm Gauss-Newton step by SVD truncated to the rank n_invariants(d): the
+            # monomial equations are dependent through the symmetry, and a structure with more
+            # unknowns than invariant equations has a manifold of solutions.
+            U, S, V = mpmath.svd_r(J, full_matrices=False)
+            UtR = U.T * R
+            order = sorted(range(len(S)), key=lambda k: -S[k])
+            step = [mpmath.mpf(0)] * m
+            for k in order[:n_invariants(d)]:
+                c = -UtR[k] / S[k]
+                for q in range(m):
+                    step[q] += c * V[k, q]
+            step = mpmath.matrix(step)
             th = [th[q] + step[q] for q in range(m)]
             if mpmath.norm(step) < mpmath.mpf(10) ** (-40):
                 break

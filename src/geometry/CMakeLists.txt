@@ -1,4 +1,5 @@
 add_library(vesicle_geometry STATIC
+  exact_surfaces.cpp
   surface_geometry.cpp
 )
 target_link_libraries(vesicle_geometry PUBLIC vesicle_fe)

@@ -64,6 +64,9 @@ class CahnHilliardStep {
 
   const BlockLayout& layout() const { return layout_; }
   const ModelParameters& parameters() const { return parameters_; }
+  /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
+  const SparseMatrix& matrix() const { return matrix_.matrix(); }
+  const VecX& rhs() const { return rhs_; }
 
  private:
   void assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,

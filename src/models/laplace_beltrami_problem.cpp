@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "assembly/scalar_forms.hpp"
+#include "geometry/exact_surfaces.hpp"
 #include "linalg/make_linear_solver.hpp"
+#include "mesh/ellipsoid.hpp"
 #include "mesh/icosphere.hpp"
 
 namespace vesicle {
@@ -12,6 +14,11 @@ namespace vesicle {
 namespace {
 
 const Vec3 ellipsoid_axes(1.0, 0.8, 0.6);
+
+ExactEllipsoid exact_surface(LaplaceBeltramiSurface surface) {
+  if (surface == LaplaceBeltramiSurface::sphere) return {1.0, 1.0, 1.0};
+  return {ellipsoid_axes[0], ellipsoid_axes[1], ellipsoid_axes[2]};
+}
 
 using Clock = std::chrono::steady_clock;
 Real seconds_since(Clock::time_point start) {
@@ -29,31 +36,8 @@ Mat3 f_hessian(const Vec3& x) {
   return h;
 }
 
-// Exact surface data at a point on it: outward normal and mean curvature H = tr B = -div nu.
-struct ExactPoint {
-  Vec3 x, nu;
-  Real H;
-};
-
-ExactPoint lift(LaplaceBeltramiSurface surface, const Vec3& x) {
-  if (surface == LaplaceBeltramiSurface::sphere) {
-    const Vec3 y = x.normalized();
-    return {y, y, -2.0};
-  }
-  // Ellipsoid as the level set F = sum x_i^2 / a_i^2 - 1: nu = grad F / |grad F|,
-  // div nu = (Lap F - nu^T Hess F nu) / |grad F|.
-  const Vec3 inv2 = ellipsoid_axes.cwiseProduct(ellipsoid_axes).cwiseInverse();
-  const Vec3 y = ellipsoid_axes.cwiseProduct(x.cwiseQuotient(ellipsoid_axes).normalized());
-  const Vec3 gradF = 2.0 * inv2.cwiseProduct(y);
-  const Real norm = gradF.norm();
-  const Vec3 nu = gradF / norm;
-  const Real lapF = 2.0 * inv2.sum();
-  const Real nHn = 2.0 * (nu.cwiseProduct(nu)).dot(inv2);
-  return {y, nu, -(lapF - nHn) / norm};
-}
-
 // g = -Lap_S f + f with Lap_S f = Lap f - nu^T Hess f nu + H grad f . nu (H = tr B = -div nu).
-Real rhs_exact(const ExactPoint& p) {
+Real rhs_exact(const ExactSurfacePoint& p) {
   const Mat3 hess = f_hessian(p.x);
   const Real lap_s = hess.trace() - p.nu.dot(hess * p.nu) + p.H * f_gradient(p.x).dot(p.nu);
   return -lap_s + f_exact(p.x);
@@ -70,12 +54,10 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
   LaplaceBeltramiResult result;
   result.level = level;
   auto start = Clock::now();
-  SurfaceMeshData data = make_icosphere(level);
-  if (surface == LaplaceBeltramiSurface::ellipsoid) {
-    for (Index i = 0; i < data.nodes.rows(); ++i) {
-      data.nodes.row(i) = data.nodes.row(i).cwiseProduct(ellipsoid_axes.transpose());
-    }
-  }
+  SurfaceMeshData data = surface == LaplaceBeltramiSurface::sphere
+                             ? make_icosphere(level)
+                             : make_ellipsoid(level, ellipsoid_axes[0], ellipsoid_axes[1],
+                                              ellipsoid_axes[2]);
   for (const auto& e : data.mesh.edges()) {
     result.h = std::max(result.h, (data.nodes.row(e[0]) - data.nodes.row(e[1])).norm());
   }
@@ -90,8 +72,9 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
   start = Clock::now();
   SystemMatrix A(layout, {{0, 0, 0, 0}});
   add_mass_stiffness(A, geometry, coloring, 0, 1.0, 1.0);
+  const ExactEllipsoid exact = exact_surface(surface);
   const VecX b = assemble_load(geometry, coloring, space, [&](const QuadraturePointGeometry& g) {
-    return rhs_exact(lift(surface, g.x));
+    return rhs_exact(exact.lift(g.x));
   });
   result.assembly_seconds = seconds_since(start);
 
@@ -111,7 +94,7 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
     for (int a = 0; a < 6; ++a) local[a] = f_h[dofs[a]];
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const QuadraturePointGeometry& g = geometry.at(t, q);
-      const ExactPoint p = lift(surface, g.x);
+      const ExactSurfacePoint p = exact.lift(g.x);
       const Real value = geometry.tables().p2_values[q].dot(local);
       const Vec3 grad = g.grad_p2 * local;
       const Vec3 grad_exact = f_gradient(p.x) - f_gradient(p.x).dot(p.nu) * p.nu;

@@ -1,0 +1,2 @@
+add_executable(scratch_explore scratch_explore.cpp)
+target_link_libraries(scratch_explore PRIVATE vesicle_time)
