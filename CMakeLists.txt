@@ -31,6 +31,16 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 add_library(SuiteSparse::UMFPACK UNKNOWN IMPORTED)
 set_target_properties(SuiteSparse::UMFPACK PROPERTIES IMPORTED_LOCATION ${UMFPACK_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${UMFPACK_INCLUDE_DIR})
+# MUMPS 5 sequential (Debian libmumps-seq-dev: libdmumps_seq and its fake-MPI companions), no
+# CMake files either.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(MUMPS_DMUMPS_LIBRARY dmumps_seq REQUIRED)
+find_library(MUMPS_COMMON_LIBRARY mumps_common_seq REQUIRED)
+find_library(MUMPS_PORD_LIBRARY pord_seq REQUIRED)
+find_library(MUMPS_MPISEQ_LIBRARY mpiseq_seq REQUIRED)
+add_library(MUMPS::dmumps_seq INTERFACE IMPORTED)
+set_target_properties(MUMPS::dmumps_seq PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${MUMPS_INCLUDE_DIR}
+                      INTERFACE_LINK_LIBRARIES "${MUMPS_DMUMPS_LIBRARY};${MUMPS_COMMON_LIBRARY};${MUMPS_PORD_LIBRARY};${MUMPS_MPISEQ_LIBRARY}")
 
 configure_file(src/common/version.hpp.in ${PROJECT_BINARY_DIR}/generated/common/version.hpp @ONLY)
 
@@ -50,4 +60,8 @@ add_subdirectory(src/cli)
 if(VESICLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(VESICLE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
