@@ -10,8 +10,8 @@
 // side; the counters give each phase in seconds, the peak memory the solver reports (MiB), the
 // entries in the factors and the relative residual. Run with repetitions and read the medians:
 //
-//   flow_system_benchmark --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-//       --benchmark_filter='flow/L4/blocked/'
+//   flow_system_benchmark --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//                         --benchmark_filter='flow/L4/blocked/'
 //
 // Names: <system>/L<level>/<unknown order>/<solver>[:options]. "blocked" is the order a run
 // uses (all DoFs of field 0 component 0, then component 1, ...); "interleaved" renumbers the
@@ -39,6 +39,8 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 #ifdef VESICLE_BENCHMARK_HAVE_METIS
+#include <iostream>  // Eigen/MetisSupport uses std::cerr without including it
+
 #include <Eigen/MetisSupport>
 #endif
 

@@ -50,6 +50,6 @@ SolveStats LaggedFactorizationSolver::solve(const VecX& b, VecX& x) {
   return stats;
 }
 
-std::string LaggedFactorizationSolver::name() const { return "lagged[" + direct_->name() + "]"; }
+std::string LaggedFactorizationSolver::name() const { return "lagged_" + direct_->name(); }
 
 }  // namespace vesicle

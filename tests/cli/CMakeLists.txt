@@ -179,3 +179,28 @@ vesicle_cli_test(cli_verify_help
 vesicle_cli_test(cli_run_help
   ARGS run --help
   STDOUT "Usage: .* run ")
+
+# Every example configuration runs: two steps each, on icosphere level 2 (the examples' physics
+# at a test-sized resolution), writing diagnostics.csv and summary.json.
+file(GLOB example_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/*.toml)
+foreach(config IN LISTS example_configs)
+  get_filename_component(example ${config} NAME_WLE)
+  vesicle_cli_test(cli_example_${example}
+    STDOUT "stopped: max_steps at t = .* after 2 steps"
+    ARGS run ${config} --output example_${example} --overwrite
+         --set max_steps=2 --set level=2)
+endforeach()
+
+# The run command: results in the output folder, a second run into it is refused, a bad key
+# names the problem.
+vesicle_cli_test(cli_run_short
+  STDOUT "stopped: end_time at t = 0.00[0-9]* after 3 steps" "results in run_short"
+  ARGS run --output run_short --overwrite --set level=2 --set eps=0.1 --set t_end=0.003)
+vesicle_cli_test(cli_run_refuses_existing_output EXIT 1 ONE_LINE_STDERR
+  STDERR "output folder 'run_short' already holds a run"
+  FIXTURES_REQUIRED cli_run_short_done
+  ARGS run --output run_short --set level=2 --set t_end=0.003)
+set_tests_properties(cli_run_short PROPERTIES FIXTURES_SETUP cli_run_short_done)
+vesicle_cli_test(cli_run_bad_key EXIT 1 ONE_LINE_STDERR
+  STDERR "--set epss=0.1: unknown key 'epss' \\(did you mean 'eps'\\?\\)"
+  ARGS run --output run_bad --set epss=0.1)

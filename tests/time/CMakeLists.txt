@@ -1,2 +1,3 @@
 add_executable(scratch_explore scratch_explore.cpp)
 target_link_libraries(scratch_explore PRIVATE vesicle_time)
+vesicle_add_test(time_test LABEL quick SOURCES gl_force_test.cpp reduced_models_test.cpp LIBS vesicle_time)

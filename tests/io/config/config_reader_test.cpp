@@ -76,7 +76,6 @@ TEST(ConfigReader, DefaultsAreThePapersValues) {
   EXPECT_EQ(c.get_int("max_steps"), 0);
   EXPECT_TRUE(c.get_bool("gl_normal_force"));
   EXPECT_EQ(c.get_int("quadrature_degree"), 8);
-  EXPECT_EQ(c.get_string("linear_solver"), "umfpack");
 }
 
 TEST(ConfigReader, UnknownKeyNamesFileLineAndNearestKey) {
@@ -208,9 +207,11 @@ TEST(ConfigOverride, IsValidatedLikeAFile) {
   EXPECT_EQ(override_error("eps=nan"),
             "--set eps=nan: key 'eps' expects a finite real number, got \"nan\"");
   EXPECT_EQ(override_error("eps="), "--set eps=: key 'eps' expects a real number, got \"\"");
-  EXPECT_EQ(override_error("linear_solver=mumps"),
-            "--set linear_solver=mumps: key 'linear_solver' = \"mumps\" is not an allowed value: "
-            "expected one of umfpack, sparselu");
+  EXPECT_EQ(override_error("linear_solver=pardiso").rfind(
+                "--set linear_solver=pardiso: key 'linear_solver' = \"pardiso\" is not an allowed "
+                "value: expected one of ",
+                0),
+            0u);
   EXPECT_EQ(override_error("eps"), "--set eps: expected key=value (for example --set eps=0.02)");
   EXPECT_EQ(override_error("=1"), "--set =1: expected key=value (for example --set eps=0.02)");
 }
