@@ -7,7 +7,7 @@ Usage (Debian python3 with numpy and mpmath: apt-get install python3-numpy pytho
     /usr/bin/python3 scripts/tools/generate_triangle_quadrature.py \
         --output src/fe/triangle_quadrature_tables.cpp
 
-(about 10 minutes on one core; the progress and the checks of every rule go to stderr).
+(about 15 minutes of one core; the progress and the checks of every rule go to stderr).
 
 Method
 ------
@@ -481,8 +481,8 @@ def emit_cpp(rules, command):
     lines.append("  using enum TriangleOrbitType;")
     lines.append("  static const std::vector<TriangleRuleTable> tables = {")
     for d, st, th, n_pts, err_in, err_above in rules:
-        lines.append(f"      // degree {d}: {n_pts} point{'s' if n_pts > 1 else ''}, orbits (S3, S21, S111) = {st.shape}, "
-                     f"max relative monomial error {err_in:.1e}, degree {d + 1} error {err_above:.1e}")
+        lines.append(f"      // degree {d}: {n_pts} point{'s' if n_pts > 1 else ''}, orbits (S3, S21, S111) = {st.shape};")
+        lines.append(f"      // max relative monomial error {err_in:.1e}, at degree {d + 1}: {err_above:.1e}")
         lines.append(f"      {{{d},")
         lines.append("       {")
         for kind, g, w in st.orbits([float(t) for t in th]):

@@ -70,7 +70,8 @@ TEST_P(LagrangeBasis, GradientsMatchFiniteDifferences) {
       const Vec2 e = h * Vec2::Unit(k);
       const Eigen::VectorXd fd =
           (lagrange_values(order, x + e) - lagrange_values(order, x - e)) / (2 * h);
-      EXPECT_LT((g.col(k) - fd).cwiseAbs().maxCoeff(), 1e-9) << "d/dx" << k << " at " << x.transpose();
+      EXPECT_LT((g.col(k) - fd).cwiseAbs().maxCoeff(), 1e-9)
+          << "d/dx" << k << " at " << x.transpose();
     }
   }
 }

@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "common/error.hpp"
@@ -106,7 +108,9 @@ TEST_P(TriangleQuadratureDegree, IsExactToItsDegreeAndNoFurther) {
   EXPECT_GT(error_above, 1e-10) << "the rule claimed as degree " << rule.degree
                                 << " also integrates degree " << rule.degree + 1;
   RecordProperty("points", std::to_string(rule.size()));
-  RecordProperty("max_relative_moment_error", std::to_string(max_error));
+  std::ostringstream error_text;
+  error_text << std::scientific << std::setprecision(2) << max_error;
+  RecordProperty("max_relative_moment_error", error_text.str());
 }
 
 TEST_P(TriangleQuadratureDegree, WeightsArePositiveAndSumToTheArea) {
