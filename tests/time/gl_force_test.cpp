@@ -153,6 +153,13 @@ TEST(GinzburgLandauForce, DivergenceFormMatchesStrongForm) {
   const std::vector<Real> orders_l2 = observed_orders(h, error_l2);
   std::printf("observed orders (l2 vector): %.2f %.2f; (M^-1 norm): %.2f %.2f\n", orders[0],
               orders[1], orders_l2[0], orders_l2[1]);
+  // Measured: 2.3e-2, 8.0e-3, 2.6e-3 (M^-1 norm), orders 1.55 and 1.61; 1.5 in the Euclidean
+  // norm too (1.69, 1.78). The two forms differ by integration by parts on curved P2 elements
+  // whose normals and phi-gradients jump across edges by O(h^2), and by the O(h) error of the
+  // L2-projected Laplacian: an order between 1 and 2 is expected; assert > 1.3.
+  EXPECT_GT(orders[1], 1.3);
+  EXPECT_GT(orders_l2[1], 1.3);
+  EXPECT_LT(error_l2.back(), 5e-3);
 }
 
 }  // namespace

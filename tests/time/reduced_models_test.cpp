@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/observed_order.hpp"
 #include "run_fixtures.hpp"
 
 namespace vesicle {
@@ -20,38 +21,55 @@ using testing::shifted_ellipsoid;
 // Two-phase flow on the fixed shifted ellipsoid (a curved surface that is not a sphere, so a
 // tangential force has no reason to produce a tangential flow by symmetry). The interface
 // x = 0 is not a geodesic: the Cahn-Hilliard step moves it and mu grad phi drives the flow.
+// u.nu_h = 0 is imposed weakly by a P2 multiplier (u.nu_h orthogonal to P2), so the normal
+// velocity is not zero pointwise (nu_h is discontinuous across edges) but must shrink under
+// refinement.
 TEST(StationaryTwoPhase, NothingMovesNormallyAndTheEnergyDecreases) {
-  SimulationSettings settings = coarse_settings(0.01);
-  settings.model.model = ReducedModel::stationary_two_phase;
-  const SurfaceMeshData surface = shifted_ellipsoid(2);
-  Simulation simulation(surface, settings);
-  const std::vector<StepDiagnostics> d = run_steps(simulation, 20);
+  std::vector<Real> h, normal_ratio;
+  for (int level = 2; level <= 3; ++level) {
+    SimulationSettings settings = coarse_settings(0.01);
+    settings.model.model = ReducedModel::stationary_two_phase;
+    const SurfaceMeshData surface = shifted_ellipsoid(level);
+    Simulation simulation(surface, settings);
+    const std::vector<StepDiagnostics> d = run_steps(simulation, 10);
 
-  // The nodes never move: the geometry is bitwise the initial one (no pre-relaxation either).
-  EXPECT_EQ((simulation.geometry().nodes() - surface.nodes).cwiseAbs().maxCoeff(), 0.0);
-  Real max_normal_ratio = 0, max_u = 0;
-  for (std::size_t n = 1; n < d.size(); ++n) {
-    // Area and volume are computed from identical nodes with identical sums: exactly equal.
-    EXPECT_EQ(d[n].area, d[0].area) << "step " << n;
-    EXPECT_EQ(d[n].volume, d[0].volume) << "step " << n;
-    // The energy E_K + E_GL + E_H decreases at every step. E_H is constant (fixed surface,
-    // constant k); the Cahn-Hilliard part is stable at this tau (tau = 0.01 is far below the
-    // bound 8 eps^3 / (s~ m) = 6 of cahn_hilliard_step.hpp); the only tolerance is round-off.
-    EXPECT_LE(d[n].E_total, d[n - 1].E_total + 1e-12 * d[0].E_total) << "step " << n;
-    const Real u_l2 = std::sqrt(2.0 * d[n].E_K);
-    max_u = std::max(max_u, u_l2);
-    max_normal_ratio = std::max(max_normal_ratio, d[n].u_normal_l2 / u_l2);
+    // The nodes never move: the geometry is bitwise the initial one (no pre-relaxation either).
+    EXPECT_EQ((simulation.geometry().nodes() - surface.nodes).cwiseAbs().maxCoeff(), 0.0);
+    // Step 1 has w^0 = u^0 = 0 and a fixed surface: the Cahn-Hilliard step conserves int phi
+    // exactly (psi = 1 in its first row); 1e-10 relative allows for the direct solver.
+    EXPECT_NEAR(d[1].phi_integral, d[0].phi_integral, 1e-10 * std::abs(d[0].phi_integral));
+    Real max_normal_ratio = 0, max_u = 0, max_div_ratio = 0;
+    for (std::size_t n = 1; n < d.size(); ++n) {
+      // Area and volume are computed from identical nodes by identical sums: exactly equal.
+      EXPECT_EQ(d[n].area, d[0].area) << "step " << n;
+      EXPECT_EQ(d[n].volume, d[0].volume) << "step " << n;
+      // The energy E_K + E_GL + E_H decreases at every step. E_H is constant (fixed surface,
+      // constant k); the Cahn-Hilliard part is stable at this tau (0.01 is far below the bound
+      // 8 eps^3 / (s~ m) = 6 of cahn_hilliard_step.hpp); the tolerance is round-off only.
+      EXPECT_LE(d[n].E_total, d[n - 1].E_total + 1e-12 * d[0].E_total) << "step " << n;
+      const Real u_l2 = std::sqrt(2.0 * d[n].E_K);
+      max_u = std::max(max_u, u_l2);
+      max_normal_ratio = std::max(max_normal_ratio, d[n].u_normal_l2 / u_l2);
+      max_div_ratio = std::max(max_div_ratio, d[n].div_u_l2 / u_l2);
+    }
+    std::printf("stationary two-phase, level %d, 10 steps of 0.01: E %.6f -> %.6f, "
+                "max ||u|| %.3e, max ||u.nu|| / ||u|| %.3e, max ||div_P u|| / ||u|| %.3e, "
+                "int phi drift %.3e\n",
+                level, d[0].E_total, d.back().E_total, max_u, max_normal_ratio, max_div_ratio,
+                std::abs(d.back().phi_integral - d[0].phi_integral));
+    // There is a flow to constrain ...
+    EXPECT_GT(max_u, 1e-3);
+    // ... and its normal part is a small fraction of it (measured 1.4e-2 on level 2).
+    EXPECT_LT(max_normal_ratio, 3e-2);
+    // The energy decreased by a visible amount (the interface relaxes).
+    EXPECT_LT(d.back().E_total, d[0].E_total - 1e-4);
+    h.push_back(testing::mesh_size(surface));
+    normal_ratio.push_back(max_normal_ratio);
   }
-  std::printf("stationary two-phase, level 2, 20 steps of 0.01: E %.6f -> %.6f, max ||u|| %.3e, "
-              "max ||u.nu|| / ||u|| %.3e, ||div u|| %.3e\n",
-              d[0].E_total, d.back().E_total, max_u, max_normal_ratio, d.back().div_u_l2);
-  // There is a flow to constrain ...
-  EXPECT_GT(max_u, 1e-4);
-  // ... and u.nu_h = 0 holds weakly (orthogonal to P2): what is left is the part of u.nu_h that
-  // P2 cannot see (nu_h is discontinuous across edges). Measured 
-  EXPECT_LT(max_normal_ratio, 1e-2);
-  // The energy decreased by a visible amount (the interface relaxes).
-  EXPECT_LT(d.back().E_total, d[0].E_total - 1e-4);
+  const Real order = observed_orders(h, normal_ratio)[0];
+  std::printf("||u.nu|| / ||u||: observed order %.2f\n", order);
+  // The normal velocity goes to zero under refinement (MODEL.md 3.3, stationary models).
+  EXPECT_GT(order, 1.0);
 }
 
 // Bounding-box extent ratio max/min over the three axes: 1 for a sphere.

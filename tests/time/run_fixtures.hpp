@@ -9,6 +9,7 @@
 #include "mesh/ellipsoid.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "models/material_functions.hpp"
 #include "time/simulation.hpp"
 
 namespace vesicle::testing {
@@ -68,6 +69,77 @@ inline Real relative_energy_residual(const std::vector<StepDiagnostics>& d, Real
     D += d[n].dissipation;
   }
   return r / D;
+}
+
+// The energy-law runs: t in [0, 0.2], r^n judged over t in (0.1, 0.2], after the initial
+// transient (D^n is tiny while the flow starts from rest, and the discrete profile adjusts).
+inline constexpr Real kEndTime = 0.2;
+inline constexpr Real kJudgeFrom = 0.1;
+
+// The power of the GL normal force on the current surface, int b_N^GL . u, with
+// b_N^GL = s~ [(eps/2 |grad phi|^2 + W/eps) H_h - eps grad phi . B_h grad phi] nu (MODEL.md 2).
+// Without the force in the momentum equation the energy law reads dE/dt + D = -int b_N^GL . u.
+inline Real gl_normal_power(const Simulation& simulation) {
+  const SurfaceGeometry& geometry = simulation.geometry();
+  const SurfaceFields& f = simulation.fields();
+  const ModelParameters& par = simulation.settings().model;
+  const Index n = geometry.mesh().n_p2_nodes();
+  Real power = 0;
+  for (Index t = 0; t < geometry.n_elements(); ++t) {
+    const auto dofs = geometry.mesh().p2_nodes(t);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const auto& N = geometry.tables().p2_values[q];
+      Real phi = 0, H = 0;
+      Vec3 grad_phi = Vec3::Zero(), u = Vec3::Zero();
+      for (int a = 0; a < 6; ++a) {
+        phi += N[a] * f.phi[dofs[a]];
+        H += N[a] * f.H[dofs[a]];
+        grad_phi += f.phi[dofs[a]] * g.grad_p2.col(a);
+        u += N[a] * node_vector(f.u, n, dofs[a]);
+      }
+      const Mat3& B = simulation.shape_operator().at(t, q);
+      const Real density = 0.5 * par.eps * grad_phi.squaredNorm() + double_well(phi) / par.eps;
+      power += g.JxW * par.s_tilde() * (density * H - par.eps * grad_phi.dot(B * grad_phi)) *
+               u.dot(g.nu);
+    }
+  }
+  return power;
+}
+
+struct EnergyLawRun {
+  Real relative_residual = 0;   // mean |r^n| / mean D^n over t in (kJudgeFrom, kEndTime]
+  Real mean_residual = 0;       // mean r^n over the same steps
+  Real mean_dissipation = 0;    // mean D^n
+  Real mean_gl_power = 0;       // mean int b_N^GL . u^n
+  Real final_kinetic = 0;
+};
+
+inline EnergyLawRun run_energy_law(int level, Real tau, bool gl_normal_force) {
+  Simulation simulation(shifted_ellipsoid(level), coarse_settings(tau, gl_normal_force));
+  std::vector<StepDiagnostics> d{simulation.initialize()};
+  EnergyLawRun result;
+  int judged = 0;
+  const int steps = static_cast<int>(std::lround(kEndTime / tau));
+  for (int n = 1; n <= steps; ++n) {
+    d.push_back(simulation.step());
+    if (d.back().t > kJudgeFrom + 1e-12) {
+      result.mean_residual += d.back().energy_residual;
+      result.mean_dissipation += d.back().dissipation;
+      result.mean_gl_power += gl_normal_power(simulation);
+      ++judged;
+    }
+  }
+  result.mean_residual /= judged;
+  result.mean_dissipation /= judged;
+  result.mean_gl_power /= judged;
+  result.relative_residual = relative_energy_residual(d, kJudgeFrom);
+  result.final_kinetic = d.back().E_K;
+  std::printf("level %d tau %.4f gl_normal_force %d: mean|r|/mean D = %.4f, mean r = %+.4e, "
+              "mean D = %.4e, mean int b_N^GL.u = %+.4e, E_K(0.2) = %.4e\n",
+              level, tau, gl_normal_force ? 1 : 0, result.relative_residual, result.mean_residual,
+              result.mean_dissipation, result.mean_gl_power, result.final_kinetic);
+  return result;
 }
 
 }  // namespace vesicle::testing

@@ -1,0 +1,61 @@
+// A short run of the full model on a coarse mesh: the total energy does not increase at any
+// step, and the mesh redistribution keeps the triangulation's minimum angle bounded
+// (MODEL.md 3.3: BGN keeps the mesh regular, proven only for P1, a heuristic for P2).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "run_fixtures.hpp"
+
+namespace vesicle {
+namespace {
+
+using testing::coarse_settings;
+using testing::run_steps;
+using testing::shifted_ellipsoid;
+
+// Full model, level 2, 20 steps of tau = 0.01 (t = 0.2): the furrow of the line tension forms
+// while the ellipsoid relaxes.
+TEST(ShortRun, TotalEnergyDoesNotIncrease) {
+  const std::vector<StepDiagnostics> d = run_steps(shifted_ellipsoid(2), coarse_settings(0.01), 20);
+  for (std::size_t n = 1; n < d.size(); ++n) {
+    // E^n - E^{n-1} = tau (r^n - D^n). The residual r^n of this scheme is O(tau + h) and
+    // negative here (the numerical dissipation of backward Euler adds to D^n, see
+    // energy_law_test.cpp), so the energy must decrease strictly: no tolerance beyond round-off
+    // (1e-12 of E^0) is needed, and none is given.
+    EXPECT_LT(d[n].E_total, d[n - 1].E_total + 1e-12 * d[0].E_total)
+        << "step " << n << ": E = " << d[n].E_total << ", previous " << d[n - 1].E_total;
+    // The energy drops by at least the part tau D^n (1 - |r^n|/D^n) the balance guarantees; a
+    // change of E far below tau D^n would mean the dissipation is not paid by the energy.
+    EXPECT_GT(d[n - 1].E_total - d[n].E_total, 0.5 * d[n].tau * d[n].dissipation) << "step " << n;
+  }
+  std::printf("level 2, 20 steps of 0.01: E_total %.8f -> %.8f (E_K %.3e, E_GL %.6f, E_H %.6f)\n",
+              d[0].E_total, d.back().E_total, d.back().E_K, d.back().E_GL, d.back().E_H);
+}
+
+// Minimum angle of the vertex triangulation over 20 steps of tau = 0.01 (t = 0.2), level 2, on
+// the shifted ellipsoid and on the unit sphere (the default example's surface; phi0 there
+// forms a symmetric furrow at the equator).
+TEST(ShortRun, MinimumAngleStaysBounded) {
+  for (const bool sphere : {false, true}) {
+    const std::vector<StepDiagnostics> d = run_steps(
+        sphere ? make_icosphere(2) : shifted_ellipsoid(2), coarse_settings(0.01), 20);
+    Real lowest = d[0].min_angle;
+    for (const StepDiagnostics& s : d) lowest = std::min(lowest, s.min_angle);
+    std::printf("%s, level 2, 20 steps of 0.01: min angle initial (after pre-relaxation) %.2f, "
+                "lowest %.2f, final %.2f degrees\n",
+                sphere ? "unit sphere" : "shifted ellipsoid", d[0].min_angle, lowest,
+                d.back().min_angle);
+    // Measured: ellipsoid 40.89 -> lowest 40.89 (it rises to 40.99), sphere 54.39 -> 52.89.
+    // 20 degrees is still a usable P2 mesh; a loss of more than 3 degrees in 0.2 time units
+    // would be a redistribution that degrades the mesh quickly. (Over longer runs the sphere's
+    // minimum angle keeps falling as the furrow deepens, about 10 degrees per time unit at
+    // this resolution: 34.6 degrees at t = 2; see docs/model_validation_notes.md.)
+    EXPECT_GT(lowest, 20.0);
+    EXPECT_GT(lowest, d[0].min_angle - 3.0);
+  }
+}
+
+}  // namespace
+}  // namespace vesicle
