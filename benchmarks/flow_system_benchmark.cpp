@@ -4,7 +4,8 @@
 // direct solver Debian 12 ships, with their ordering and control options:
 //   UMFPACK 5.7 (SuiteSparse 5.12) through its C API (strategy, ordering, BLAS block size,
 //     iterative refinement), Eigen SparseLU (COLAMD, METIS), MUMPS 5.5 sequential (orderings
-//     AMD, AMF, SCOTCH, PORD, QAMD, automatic; BLR low-rank compression), KLU (AMD, COLAMD),
+//     AMD, AMF, SCOTCH, PORD, QAMD, automatic; METIS is not compiled in:
+//     ICNTL(7) = 5 falls back to the automatic choice), KLU (AMD, COLAMD),
 //   and the library's own LinearSolver classes by their make_linear_solver names.
 // Each benchmark is one fresh analyze + factorize + solve on the same matrix and right-hand
 // side; the counters give each phase in seconds, the peak memory the solver reports (MiB), the
@@ -257,8 +258,6 @@ Phases run_sparse_lu(const SparseMatrix& A, const VecX& b) {
 
 struct MumpsOptions {
   int ordering = 7;  ///< ICNTL(7): 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD, 7 automatic
-  int blr = 0;       ///< ICNTL(35): 0 off, 2 block low-rank factorization
-  double blr_epsilon = 1e-8;  ///< CNTL(7), the low-rank compression tolerance
 };
 
 Phases run_mumps(const SparseMatrix& A, const VecX& b, const MumpsOptions& o) {
@@ -274,8 +273,6 @@ Phases run_mumps(const SparseMatrix& A, const VecX& b, const MumpsOptions& o) {
   id.icntl[2] = -1;
   id.icntl[3] = 0;
   id.icntl[6] = o.ordering;
-  id.icntl[34] = o.blr;
-  id.cntl[6] = o.blr_epsilon;
   const Index n = static_cast<Index>(A.rows());
   std::vector<MUMPS_INT> irn(static_cast<std::size_t>(A.nonZeros()));
   std::vector<MUMPS_INT> jcn(irn.size());
@@ -402,7 +399,8 @@ std::vector<SolverCase> solver_cases() {
 
   cases.push_back({"sparselu:colamd", run_sparse_lu<Eigen::COLAMDOrdering<Index>>, 3});
 #ifdef VESICLE_BENCHMARK_HAVE_METIS
-  cases.push_back({"sparselu:metis", run_sparse_lu<Eigen::MetisOrdering<Index>>, 4});
+  // 570 s at level 3: partial pivoting wrecks the nested-dissection fill.
+  cases.push_back({"sparselu:metis", run_sparse_lu<Eigen::MetisOrdering<Index>>, 2});
 #endif
 
   const auto mumps = [&](const std::string& name, MumpsOptions o) {
@@ -416,10 +414,10 @@ std::vector<SolverCase> solver_cases() {
   mumps("ordering=amf", {.ordering = 2});
   mumps("ordering=scotch", {.ordering = 3});
   mumps("ordering=pord", {.ordering = 4});
-  mumps("ordering=metis", {.ordering = 5});
   mumps("ordering=qamd", {.ordering = 6});
-  mumps("ordering=auto,blr=1e-8", {.ordering = 7, .blr = 2, .blr_epsilon = 1e-8});
-  mumps("ordering=auto,blr=1e-4", {.ordering = 7, .blr = 2, .blr_epsilon = 1e-4});
+  // Not measured: the block low-rank factorization (ICNTL(35) = 2): its clustering calls
+  // SCOTCH's k-way partitioner, which crashes in Debian 12's libscotch 7.0.3 from level 3 on
+  // (SIGSEGV in _SCOTCHthreadContextNbr, from dmumps_lr_grouping_new).
 
   cases.push_back({"klu:amd", std::bind(run_klu, _1, _2, 0), 3});
   cases.push_back({"klu:colamd", std::bind(run_klu, _1, _2, 1), 3});

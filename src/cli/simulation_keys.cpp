@@ -52,7 +52,7 @@ ConfigSchema make_simulation_schema() {
 
   s.begin_group("time");
   s.declare_real   ("tau",         1e-3, R::greater_than(0),   "1", "time step");
-  s.declare_real   ("t_end",       0.5,  R::at_least(0),       "1", "end time (stop_reason end_time); 0 = none: run to the critical time, equilibrium or t_max");
+  s.declare_real   ("t_end",       0.2,  R::at_least(0),       "1", "end time (stop_reason end_time; the default example reaches 0.2 in about 5 minutes on 2 cores); 0 = none: run to the critical time, equilibrium or t_max");
   s.declare_integer("max_steps",   0,    R::at_least(0),       "steps", "stop after this many time steps; 0 = no limit");
   s.declare_real   ("K0",          -10.0, R::less_than(0),     "1", "critical Gaussian curvature: stop at the critical time T = first t with min K < K0");
   s.declare_real   ("equilibrium_kinetic_tol",     1e-8, R::at_least(0), "1", "equilibrium when E_K is below this and the energy rate below equilibrium_energy_rate_tol; 0 = never");
@@ -65,15 +65,15 @@ ConfigSchema make_simulation_schema() {
   s.begin_group("scheme");
   s.declare_boolean("gl_normal_force", true,
                     "include the Ginzburg-Landau normal force in b_N (MODEL.md 3.3 (b)); false = the paper's printed Problem 4");
-  s.declare_choice ("shape_operator", "p2_map", {"p2_map", "projected_normal"},
+  s.declare_choice ("shape_operator", "projected_normal", {"p2_map", "projected_normal"},
                     "B_h from the P2 map's second derivatives, or -P grad of the L2-projected P2 normal (MODEL.md 3.3)");
-  s.declare_integer("quadrature_degree", 8, R::closed(1, 12),  "", "exact degree of the triangle quadrature rule (>= 8 advised, MODEL.md 3.1)");
+  s.declare_integer("quadrature_degree", 8, R::closed(1, 17),  "", "exact degree of the triangle quadrature rule (>= 8 advised, MODEL.md 3.1)");
   s.declare_integer("pre_relax_steps", 100, R::at_least(0),    "", "at most this many mesh relaxation solves (u = 0, no normal motion) before step 1; 0 = no pre-relaxation");
   s.declare_real   ("pre_relax_tol", 1e-5, R::greater_than(0), "1", "pre-relaxation stops once the largest node displacement of a solve is below this times the longest edge");
 
   s.begin_group("linear solver");
-  s.declare_choice ("linear_solver", "lagged_umfpack", {"lagged_umfpack", "lagged_sparselu", "umfpack", "sparselu"},
-                    "solver of each step's linear systems: GMRES preconditioned by an earlier UMFPACK (or SparseLU) factorization, refactorized when GMRES slows down; or a fresh direct factorization every step");
+  s.declare_choice ("linear_solver", "lagged_mumps", {"lagged_mumps", "lagged_umfpack", "lagged_sparselu", "mumps", "umfpack", "sparselu"},
+                    "solver of each step's linear systems: GMRES preconditioned by an earlier MUMPS (UMFPACK, SparseLU) factorization, refactorized when GMRES slows down; or a fresh direct factorization every step (docs/benchmarks.md)");
   // clang-format on
 
   s.add_check("torus_r < torus_R (an embedded torus)", [](const Config& c) {

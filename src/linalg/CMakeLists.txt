@@ -1,11 +1,14 @@
-# src/linalg: linear solvers behind LinearSolver (direct: UMFPACK, Eigen SparseLU; Krylov: GMRES).
+# src/linalg: linear solvers behind LinearSolver (direct: UMFPACK, MUMPS, Eigen SparseLU;
+# Krylov: GMRES).
 add_library(vesicle_linalg STATIC
   linear_solver.cpp
   direct_solver.cpp
   umfpack_solver.cpp
+  mumps_solver.cpp
   sparse_lu_solver.cpp
   gmres_solver.cpp
   lagged_factorization_solver.cpp
   make_linear_solver.cpp
 )
-target_link_libraries(vesicle_linalg PUBLIC vesicle_common SuiteSparse::UMFPACK)
+target_link_libraries(vesicle_linalg PUBLIC vesicle_common SuiteSparse::UMFPACK
+                      MUMPS::dmumps_seq)

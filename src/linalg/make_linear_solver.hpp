@@ -9,8 +9,9 @@
 namespace vesicle {
 
 /// The names make_linear_solver accepts: "umfpack" (UmfpackSolver), "sparselu" (SparseLuSolver),
-/// "lagged_umfpack", "lagged_sparselu" (LaggedFactorizationSolver: GMRES preconditioned by an
-/// earlier factorization of that direct solver).
+/// "mumps" (MumpsSolver), "lagged_umfpack", "lagged_sparselu", "lagged_mumps"
+/// (LaggedFactorizationSolver: GMRES preconditioned by an earlier factorization of that direct
+/// solver).
 std::vector<std::string> linear_solver_names();
 
 /// A new, unanalyzed solver. Throws vesicle::Error for an unknown name, listing the valid ones.

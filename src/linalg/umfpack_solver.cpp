@@ -45,7 +45,13 @@ struct UmfpackSolver::Impl {
   UmfPackLu lu;
 };
 
-UmfpackSolver::UmfpackSolver() : impl_(std::make_unique<Impl>()) {}
+UmfpackSolver::UmfpackSolver() : impl_(std::make_unique<Impl>()) {
+  // METIS nested dissection (through CHOLMOD) instead of the default AMD/COLAMD: on the flow
+  // system it factorizes 1.1x (level 2) to 1.5x (level 4) faster with 20 % fewer entries in the
+  // factors (docs/benchmarks.md, "Direct factorization of the step systems"). The strategy stays
+  // automatic (unsymmetric for the flow system, symmetric for Cahn-Hilliard).
+  impl_->lu.umfpackControl()(UMFPACK_ORDERING) = UMFPACK_ORDERING_METIS;
+}
 UmfpackSolver::~UmfpackSolver() = default;
 
 void UmfpackSolver::analyze_pattern() {

@@ -11,6 +11,8 @@ namespace vesicle {
 /// \note Owns a compressed copy of the last factorized matrix (12 bytes per nonzero), because
 /// UMFPACK's iterative refinement in solve() reads A; so the caller may reassemble or free its
 /// matrix after factorize(). apply_inverse() skips the refinement (plain LU solve).
+/// \note Control parameters are UMFPACK's defaults except the ordering, METIS (Control
+/// [UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS), measured faster on the step systems.
 /// Failure messages quote the UMFPACK status (e.g. UMFPACK_WARNING_singular_matrix).
 class UmfpackSolver final : public DirectSolver {
  public:

@@ -29,7 +29,9 @@ struct ModelParameters {
   PhaseInterpolation k{0.02, 0.02};  ///< bending stiffness k(phi) (k1 at phi = +1)
   PhaseInterpolation H0{0.0, 0.0};   ///< spontaneous curvature H0(phi)
   bool gl_normal_force = true;       ///< include the Ginzburg-Landau normal force (MODEL.md 3.3 b)
-  ShapeOperatorMethod shape_operator = ShapeOperatorMethod::p2_map;
+  /// Default from the energy law: with the projected normal the spatial part of the residual r^n
+  /// is about zero on levels 2-3, with the P2 map's B it is 0.013 and 0.007 (docs/validation.md).
+  ShapeOperatorMethod shape_operator = ShapeOperatorMethod::projected_normal;
   ReducedModel model = ReducedModel::full;
 
   /// Rescaled line tension s~ = 3 / (2 sqrt 2) sigma: the 1D tanh profile of W carries

@@ -20,7 +20,7 @@ ShapeOperatorField::ShapeOperatorField(const SurfaceGeometry& geometry,
   const BlockLayout layout({{"nu", &space, 1}});
   SystemMatrix M(layout, {{0, 0, 0, 0}});
   add_mass_stiffness(M, geometry, coloring, 0, 1.0, 0.0);
-  auto solver = make_linear_solver("umfpack");
+  auto solver = make_linear_solver("mumps");
   solver->factorize(M.matrix());
   Eigen::MatrixX3d nodal(space.n_dofs(), 3);
   for (int c = 0; c < 3; ++c) {

@@ -363,7 +363,7 @@ std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
 
 MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& coloring,
                           Real tolerance, int max_iterations) {
-  auto solver = make_linear_solver("umfpack");
+  auto solver = make_linear_solver("mumps");
   MeshRelaxation result;
   for (int it = 0; it < max_iterations; ++it) {
     auto [H, Y] = solve_mesh_equations(geometry, coloring, *solver);
@@ -378,7 +378,7 @@ MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& colo
 }
 
 VecX discrete_mean_curvature(const SurfaceGeometry& geometry, const ElementColoring& coloring) {
-  auto solver = make_linear_solver("umfpack");
+  auto solver = make_linear_solver("mumps");
   return solve_mesh_equations(geometry, coloring, *solver).first;
 }
 

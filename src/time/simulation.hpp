@@ -27,7 +27,7 @@ struct SimulationSettings {
   Real initial_rotation = 0;   ///< omega of an initial rigid rotation u0 = omega e_z x x
   Real tau = 1e-3;
   int quadrature_degree = 8;
-  std::string linear_solver = "umfpack";
+  std::string linear_solver = "lagged_mumps";
   Real relax_tolerance = 1e-5;    ///< pre-relaxation stops when max |Y| < this times max edge
   int relax_max_iterations = 100;
 };

@@ -1,4 +1,5 @@
-// UmfpackSolver and SparseLuSolver against the same checks (parameterized by solver name).
+// UmfpackSolver, SparseLuSolver and MumpsSolver against the same checks (parameterized by solver
+// name).
 #include "linalg/direct_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "linalg/mumps_solver.hpp"
 #include "linalg/sparse_lu_solver.hpp"
 #include "linalg/umfpack_solver.hpp"
 #include "test_matrices.hpp"
@@ -19,6 +21,7 @@ using test::relative_residual;
 
 std::unique_ptr<DirectSolver> make_direct_solver(const std::string& name) {
   if (name == "umfpack") return std::make_unique<UmfpackSolver>();
+  if (name == "mumps") return std::make_unique<MumpsSolver>();
   return std::make_unique<SparseLuSolver>();
 }
 
@@ -191,7 +194,8 @@ TEST_P(DirectSolverTest, ZeroRightHandSideGivesZero) {
   EXPECT_EQ(stats.relative_residual, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Linalg, DirectSolverTest, ::testing::Values("umfpack", "sparselu"),
+INSTANTIATE_TEST_SUITE_P(Linalg, DirectSolverTest,
+                         ::testing::Values("umfpack", "sparselu", "mumps"),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

@@ -176,7 +176,7 @@ TEST(ConfigOverride, AppliesByType) {
   apply_override(c, "tau=1e-4");
   apply_override(c, "gl_normal_force=false");
   apply_override(c, "surface=torus");
-  apply_override(c, "shape_operator=\"projected_normal\"");
+  apply_override(c, "shape_operator=\"p2_map\"");
   apply_override(c, "mesh_file='a b.off'");
   apply_override(c, "seed=7");
   EXPECT_EQ(c.get_real("t_end"), 0.01);
@@ -186,7 +186,7 @@ TEST(ConfigOverride, AppliesByType) {
   EXPECT_EQ(c.get_real("tau"), 1e-4);
   EXPECT_FALSE(c.get_bool("gl_normal_force"));
   EXPECT_EQ(c.get_string("surface"), "torus");
-  EXPECT_EQ(c.get_string("shape_operator"), "projected_normal");
+  EXPECT_EQ(c.get_string("shape_operator"), "p2_map");
   EXPECT_EQ(c.get_string("mesh_file"), "a b.off");
   EXPECT_EQ(c.get_int("seed"), 7);
   EXPECT_EQ(c.origin("t_end").kind, ConfigOrigin::Kind::command_line);

@@ -1,0 +1,121 @@
+// MumpsSolver beyond the checks every direct solver passes (direct_solver_test.cpp): each
+// ordering of this MUMPS build, the factorization statistics, several live instances, and the
+// solver as the preconditioner of the lagged-factorization GMRES ("lagged_mumps").
+#include "linalg/mumps_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "linalg/make_linear_solver.hpp"
+#include "test_matrices.hpp"
+
+namespace vesicle {
+namespace {
+
+using test::relative_residual;
+
+class MumpsOrderingTest : public ::testing::TestWithParam<MumpsSolver::Ordering> {};
+
+TEST_P(MumpsOrderingTest, SolvesOseenSaddlePoint) {
+  MumpsSolver solver(GetParam());
+  const SparseMatrix A = test::oseen_saddle_point(20, 2.0);  // 1200 unknowns, indefinite
+  const VecX x_exact = test::random_vector(static_cast<Index>(A.rows()), 1);
+  const VecX b = A * x_exact;
+  solver.factorize(A);
+  VecX x;
+  solver.solve(b, x);
+  EXPECT_LT(relative_residual(A, x, b), 1e-12);
+  EXPECT_LT((x - x_exact).norm() / x_exact.norm(), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Linalg, MumpsOrderingTest,
+    ::testing::Values(MumpsSolver::Ordering::amd, MumpsSolver::Ordering::amf,
+                      MumpsSolver::Ordering::scotch, MumpsSolver::Ordering::pord,
+                      MumpsSolver::Ordering::qamd, MumpsSolver::Ordering::automatic),
+    [](const auto& info) {
+      switch (info.param) {
+        case MumpsSolver::Ordering::amd: return std::string("amd");
+        case MumpsSolver::Ordering::amf: return std::string("amf");
+        case MumpsSolver::Ordering::scotch: return std::string("scotch");
+        case MumpsSolver::Ordering::pord: return std::string("pord");
+        case MumpsSolver::Ordering::qamd: return std::string("qamd");
+        case MumpsSolver::Ordering::automatic: return std::string("automatic");
+      }
+      return std::string("unknown");
+    });
+
+TEST(MumpsSolver, DefaultOrderingHandlesTinyMatrices) {
+  // PORD alone would abort the process on these (see MumpsSolver::Ordering::pord).
+  for (const SparseMatrix& A :
+       {test::from_triplets(1, 1, {{0, 0, 2.0}}),
+        test::from_triplets(2, 2, {{0, 0, 1.0}, {1, 0, 2.0}, {0, 1, 3.0}, {1, 1, 4.0}})}) {
+    MumpsSolver solver;
+    const VecX b = VecX::Ones(A.rows());
+    solver.factorize(A);
+    VecX x;
+    EXPECT_LT(solver.solve(b, x).relative_residual, 1e-14);
+  }
+}
+
+TEST(MumpsSolver, ReportsFactorizationStatistics) {
+  MumpsSolver solver;
+  EXPECT_EQ(solver.factorization_megabytes(), 0.0);
+  EXPECT_EQ(solver.factor_entries(), 0.0);
+  const SparseMatrix A = test::poisson_2d(30);
+  solver.factorize(A);
+  EXPECT_GT(solver.factorization_megabytes(), 0.0);
+  // At least the stored entries of A (the factors of a 2D Laplacian fill in), at most dense.
+  EXPECT_GE(solver.factor_entries(), static_cast<double>(A.nonZeros()));
+  EXPECT_LE(solver.factor_entries(), static_cast<double>(A.rows()) * A.rows());
+}
+
+TEST(MumpsSolver, InstancesAreIndependent) {
+  MumpsSolver first, second;
+  const SparseMatrix A = test::oseen_saddle_point(10, 1.0);
+  const SparseMatrix B = test::random_nonsymmetric(500, 6, 2);
+  const VecX a = test::random_vector(static_cast<Index>(A.rows()), 3);
+  const VecX b = test::random_vector(500, 4);
+  first.factorize(A);
+  second.factorize(B);
+  VecX x, y;
+  first.solve(a, x);
+  second.solve(b, y);
+  EXPECT_LT(relative_residual(A, x, a), 1e-12);
+  EXPECT_LT(relative_residual(B, y, b), 1e-12);
+  {
+    MumpsSolver third;  // created and destroyed while the others live
+    third.factorize(A);
+  }
+  first.solve(a, x);
+  EXPECT_LT(relative_residual(A, x, a), 1e-12);
+}
+
+TEST(MumpsSolver, ReanalysisAfterFailureRecovers) {
+  MumpsSolver solver;
+  const SparseMatrix singular = test::from_triplets(2, 2, {{0, 0, 1.0}, {1, 0, 1.0}});
+  test::expect_error_containing([&] { solver.factorize(singular); }, {"mumps", "singular"});
+  const SparseMatrix A = test::poisson_2d(6);
+  const VecX b = test::random_vector(36, 5);
+  solver.factorize(A);
+  VecX x;
+  EXPECT_LT(solver.solve(b, x).relative_residual, 1e-12);
+}
+
+TEST(MumpsSolver, PreconditionsLaggedGmres) {
+  const auto solver = make_linear_solver("lagged_mumps");
+  const SparseMatrix A1 = test::oseen_saddle_point(12, 1.0);
+  const SparseMatrix A2 = test::perturbed(A1, 1e-3, 6);  // the next "time step"
+  const VecX b = test::random_vector(static_cast<Index>(A1.rows()), 7);
+  solver->factorize(A1);
+  VecX x;
+  EXPECT_LT(solver->solve(b, x).relative_residual, 1e-8);
+  solver->factorize(A2);
+  const SolveStats stats = solver->solve(b, x);
+  EXPECT_LT(relative_residual(A2, x, b), 1e-8);
+  EXPECT_GT(stats.iterations, 1);  // GMRES with the lagged factorization, not a fresh LU
+}
+
+}  // namespace
+}  // namespace vesicle
