@@ -25,36 +25,16 @@
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 
+#include "temporary_folder.hpp"
+
 namespace vesicle {
 namespace {
 
 namespace fs = std::filesystem;
 
-class CsvFolder : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    folder_ = fs::temp_directory_path() / ("vesicle_csv_" + std::to_string(::getpid()) + "_" +
-                                           info->test_suite_name() + "_" + info->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  fs::path folder_;
-};
+class CsvFolder : public testing::TemporaryFolderTest {};
+using testing::read_file;
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::string thrown_message(const std::function<void()>& action) {
   try {

@@ -23,39 +23,16 @@
 #include "io/vtk_writer.hpp"
 #include "mesh/icosphere.hpp"
 
+#include "temporary_folder.hpp"
+
 namespace vesicle {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh, empty folder per test, removed afterwards.
-class IoFolder : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    folder_ = fs::temp_directory_path() / ("vesicle_io_" + std::to_string(::getpid()) + "_" +
-                                           info->test_suite_name() + "_" + info->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  /// Files in the folder (to check no temporary file is left behind).
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  fs::path folder_;
-};
+class IoFolder : public testing::TemporaryFolderTest {};
+using testing::read_file;
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in) << path;
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::map<std::string, std::string> xml_attributes(const std::string& text) {
   std::map<std::string, std::string> result;
