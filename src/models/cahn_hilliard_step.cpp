@@ -1,18 +1,16 @@
 #include "models/cahn_hilliard_step.hpp"
 
-#include <chrono>
+
 
 #include "common/error.hpp"
+#include "common/stopwatch.hpp"
 #include "models/material_functions.hpp"
+#include "models/surface_fields.hpp"
 
 namespace vesicle {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-Real seconds_since(Clock::time_point start) {
-  return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 constexpr Index kPhi = 0, kMu = 1;
 // Local numbering of the 12 x 12 element matrix: phi (a), mu (6 + a).
@@ -31,12 +29,6 @@ std::vector<BlockCoupling> ch_couplings(const BlockLayout& layout) {
     }
   }
   return c;
-}
-
-Eigen::Matrix<double, 6, 1> gather(const VecX& f, const std::array<Index, 6>& dofs) {
-  Eigen::Matrix<double, 6, 1> v;
-  for (int a = 0; a < 6; ++a) v[a] = f[dofs[a]];
-  return v;
 }
 
 }  // namespace
@@ -73,9 +65,9 @@ void CahnHilliardStep::assemble(const SurfaceGeometry& geometry, const ElementCo
     LocalMatrix L = LocalMatrix::Zero();
     LocalVector r = LocalVector::Zero();
     const auto dofs = p2_.element_dofs(t);
-    const auto phi_e = gather(phi_old, dofs);
+    const auto phi_e = element_values(phi_old, dofs);
     Eigen::Matrix<double, 6, 1> H_e = Eigen::Matrix<double, 6, 1>::Zero();
-    if (bending) H_e = gather(H_old, dofs);
+    if (bending) H_e = element_values(H_old, dofs);
     Eigen::Matrix<double, 6, 3> w_e = Eigen::Matrix<double, 6, 3>::Zero();
     if (flow) {
       for (int a = 0; a < 6; ++a) {

@@ -5,16 +5,11 @@
 
 #include "common/error.hpp"
 #include "models/material_functions.hpp"
+#include "models/surface_fields.hpp"
 
 namespace vesicle {
 
 namespace {
-
-Eigen::Matrix<double, 6, 1> gather(const VecX& f, const std::array<Index, 6>& dofs) {
-  Eigen::Matrix<double, 6, 1> v;
-  for (int a = 0; a < 6; ++a) v[a] = f[dofs[a]];
-  return v;
-}
 
 void check_scalar(const SurfaceGeometry& geometry, const VecX& f, const char* what) {
   VESICLE_CHECK(f.size() == geometry.mesh().n_p2_nodes(),
@@ -43,7 +38,7 @@ Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
   const Real s = parameters.s_tilde();
   const Real eps = parameters.eps;
   return sum_over_elements(geometry, [&](Index t) {
-    const auto phi_e = gather(phi, geometry.mesh().p2_nodes(t));
+    const auto phi_e = element_values(phi, geometry.mesh().p2_nodes(t));
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const QuadraturePointGeometry& g = geometry.at(t, q);
@@ -61,8 +56,8 @@ Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const Vec
   check_scalar(geometry, H, "helfrich_energy (H)");
   return sum_over_elements(geometry, [&](Index t) {
     const auto dofs = geometry.mesh().p2_nodes(t);
-    const auto phi_e = gather(phi, dofs);
-    const auto H_e = gather(H, dofs);
+    const auto phi_e = element_values(phi, dofs);
+    const auto H_e = element_values(H, dofs);
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const auto& N = geometry.tables().p2_values[q];
@@ -96,7 +91,7 @@ Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u) {
 Real integral(const SurfaceGeometry& geometry, const VecX& f) {
   check_scalar(geometry, f, "integral");
   return sum_over_elements(geometry, [&](Index t) {
-    const auto f_e = gather(f, geometry.mesh().p2_nodes(t));
+    const auto f_e = element_values(f, geometry.mesh().p2_nodes(t));
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       sum += geometry.at(t, q).JxW * geometry.tables().p2_values[q].dot(f_e);
@@ -108,7 +103,7 @@ Real integral(const SurfaceGeometry& geometry, const VecX& f) {
 Real l2_norm_gradient(const SurfaceGeometry& geometry, const VecX& f) {
   check_scalar(geometry, f, "l2_norm_gradient");
   return std::sqrt(sum_over_elements(geometry, [&](Index t) {
-    const auto f_e = gather(f, geometry.mesh().p2_nodes(t));
+    const auto f_e = element_values(f, geometry.mesh().p2_nodes(t));
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const QuadraturePointGeometry& g = geometry.at(t, q);
@@ -121,7 +116,7 @@ Real l2_norm_gradient(const SurfaceGeometry& geometry, const VecX& f) {
 Real l2_norm(const SurfaceGeometry& geometry, const VecX& f) {
   check_scalar(geometry, f, "l2_norm");
   return std::sqrt(sum_over_elements(geometry, [&](Index t) {
-    const auto f_e = gather(f, geometry.mesh().p2_nodes(t));
+    const auto f_e = element_values(f, geometry.mesh().p2_nodes(t));
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const Real v = geometry.tables().p2_values[q].dot(f_e);

@@ -1,9 +1,9 @@
 #include "models/laplace_beltrami_problem.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "assembly/scalar_forms.hpp"
+#include "common/stopwatch.hpp"
 #include "geometry/exact_surfaces.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/ellipsoid.hpp"
@@ -20,10 +20,6 @@ ExactEllipsoid exact_surface(LaplaceBeltramiSurface surface) {
   return {ellipsoid_axes[0], ellipsoid_axes[1], ellipsoid_axes[2]};
 }
 
-using Clock = std::chrono::steady_clock;
-Real seconds_since(Clock::time_point start) {
-  return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 // f = xyz + x, its gradient and Hessian in R^3.
 Real f_exact(const Vec3& x) { return x.x() * x.y() * x.z() + x.x(); }

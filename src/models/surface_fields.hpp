@@ -2,6 +2,8 @@
 // The discrete unknowns of MODEL.md 1 as nodal vectors. Scalar P2 fields have one value per P2
 // node; (P2)^3 fields are component-blocked (all x values, then y, then z), the same layout as
 // BlockLayout, so they drop into and out of block systems without reordering.
+#include <array>
+
 #include "common/types.hpp"
 
 namespace vesicle {
@@ -17,6 +19,21 @@ struct SurfaceFields {
 
 /// Node i of a component-blocked (P2)^3 vector of n nodes.
 inline Vec3 node_vector(const VecX& f, Index n, Index i) { return {f[i], f[n + i], f[2 * n + i]}; }
+
+/// The 6 nodal values of a scalar P2 field on one element (dofs from TriangleMesh::p2_nodes).
+inline Eigen::Matrix<double, 6, 1> element_values(const VecX& f, const std::array<Index, 6>& dofs) {
+  Eigen::Matrix<double, 6, 1> v;
+  for (int a = 0; a < 6; ++a) v[a] = f[dofs[a]];
+  return v;
+}
+
+/// The 6 nodal vectors (row a = local node a) of a blocked (P2)^3 field of n nodes on one element.
+inline Eigen::Matrix<double, 6, 3> element_vectors(const VecX& f, Index n,
+                                                   const std::array<Index, 6>& dofs) {
+  Eigen::Matrix<double, 6, 3> v;
+  for (int a = 0; a < 6; ++a) v.row(a) = node_vector(f, n, dofs[a]).transpose();
+  return v;
+}
 
 /// Component-blocked vector -> one row per node.
 inline Points to_points(const VecX& f) {

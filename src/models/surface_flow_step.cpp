@@ -1,9 +1,9 @@
 #include "models/surface_flow_step.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/stopwatch.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "models/material_functions.hpp"
 
@@ -11,10 +11,6 @@ namespace vesicle {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-Real seconds_since(Clock::time_point start) {
-  return std::chrono::duration<Real>(Clock::now() - start).count();
-}
 
 // Field indices of the two layouts.
 constexpr Index kU = 0, kP = 1, kH = 2, kY = 3;  // moving: u, p, H, Y
@@ -32,25 +28,6 @@ constexpr int mh(int b) { return b; }
 constexpr int my(int i, int a) { return 6 + 6 * i + a; }
 
 using LocalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
-
-// Values at one quadrature point of a P2 field given by its 6 local nodal values.
-struct ElementField {
-  Eigen::Matrix<double, 6, 1> scalar;
-  Eigen::Matrix<double, 6, 3> vector;  // row a = nodal vector of local node a
-};
-
-Eigen::Matrix<double, 6, 1> gather(const VecX& f, const std::array<Index, 6>& dofs) {
-  Eigen::Matrix<double, 6, 1> v;
-  for (int a = 0; a < 6; ++a) v[a] = f[dofs[a]];
-  return v;
-}
-Eigen::Matrix<double, 6, 3> gather_vector(const VecX& f, Index n, const std::array<Index, 6>& dofs) {
-  Eigen::Matrix<double, 6, 3> v;
-  for (int a = 0; a < 6; ++a) {
-    for (int c = 0; c < 3; ++c) v(a, c) = f[c * n + dofs[a]];
-  }
-  return v;
-}
 
 // The mesh equations (MODEL.md 3.3, last two lines) at one quadrature point:
 //   rows s_c: (Y.nu, s) - tau_u (u.nu, s)     rows Z_(a,i): (H nu, Z) + (grad_C Y, grad_C Z)
@@ -135,7 +112,8 @@ SurfaceFlowStep::SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters
       p2_(mesh, LagrangeOrder::P2),
       p1_(mesh, LagrangeOrder::P1),
       layout_(make_layout(p2_, p1_, moving_)),
-      matrix_(layout_, flow_couplings(layout_, moving_)),
+      couplings_(flow_couplings(layout_, moving_)),
+      matrix_(layout_, couplings_),
       solver_(std::move(solver)) {
   VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
 }
@@ -149,7 +127,6 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
   const Real eps = par.eps;
   const bool phase = par.has_phase_field();
   const bool gl = par.gl_normal_force && phase;
-  const std::vector<BlockCoupling> couplings = flow_couplings(layout_, moving_);
   const std::vector<int> start = moving_ ? std::vector<int>{0, 18, 21, 27}
                                          : std::vector<int>{0, 18, 21};
   const int n_local = moving_ ? kLocalMoving : kLocalStationary;
@@ -162,10 +139,10 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
     Eigen::VectorXd r = Eigen::VectorXd::Zero(n_local);
     Eigen::Vector3d p1_local = Eigen::Vector3d::Zero();
     const auto dofs = p2_.element_dofs(t);
-    const auto phi_e = gather(*in.phi, dofs);
-    const auto mu_e = gather(*in.mu, dofs);
-    const auto uold_e = gather_vector(*in.u_old, n2, dofs);
-    const auto w_e = gather_vector(*in.w, n2, dofs);
+    const auto phi_e = element_values(*in.phi, dofs);
+    const auto mu_e = element_values(*in.mu, dofs);
+    const auto uold_e = element_vectors(*in.u_old, n2, dofs);
+    const auto w_e = element_vectors(*in.w, n2, dofs);
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const QuadraturePointGeometry& g = geometry.at(t, q);
       const Eigen::Matrix<double, 6, 1>& N = geometry.tables().p2_values[q];
@@ -261,7 +238,7 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
         p1_local += JxW * N1;
       }
     }
-    scatter(matrix_, t, couplings, start, L);
+    scatter(matrix_, t, couplings_, start, L);
     scatter_rhs(rhs_, layout_, t, start, r);
     if (!moving_) {
       const auto& tri = p1_.mesh().triangle(t);

@@ -56,6 +56,7 @@ class SurfaceFlowStep {
   bool moving_;
   ScalarSpace p2_, p1_;
   BlockLayout layout_;  // u, p, H, Y (moving) or u, p, lambda (stationary)
+  std::vector<BlockCoupling> couplings_;
   SystemMatrix matrix_;
   VecX rhs_;
   VecX p1_mass_;  // (1, q) for the zero-mean pressure constraint (stationary only)

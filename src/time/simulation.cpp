@@ -1,19 +1,15 @@
 #include "time/simulation.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/stopwatch.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/material_functions.hpp"
 
 namespace vesicle {
-
-namespace {
-using Clock = std::chrono::steady_clock;
-}
 
 Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
     : surface_(std::move(surface)),
@@ -118,7 +114,7 @@ const StepDiagnostics& Simulation::step() {
   fields_ = std::move(next);
   measure_state(*geometry_, *B_, fields_, par, d);
   d.energy_residual = (d.E_total - E_previous) / tau + d.dissipation;
-  d.step_s = std::chrono::duration<Real>(Clock::now() - start).count();
+  d.step_s = seconds_since(start);
   VESICLE_CHECK(std::isfinite(d.E_total),
                 "step " << d.step << " (t = " << d.t << "): the total energy is not finite");
   diagnostics_ = d;

@@ -88,8 +88,7 @@ void measure_dissipation(const SurfaceGeometry& geometry, const SurfaceFields& f
   Real sigma2 = 0, u2 = 0, div2 = 0, normal2 = 0;
   for (Index t = 0; t < geometry.n_elements(); ++t) {
     const auto dofs = geometry.mesh().p2_nodes(t);
-    Eigen::Matrix<double, 6, 3> ue;
-    for (int a = 0; a < 6; ++a) ue.row(a) = node_vector(fields.u, n, dofs[a]).transpose();
+    const Eigen::Matrix<double, 6, 3> ue = element_vectors(fields.u, n, dofs);
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const QuadraturePointGeometry& g = geometry.at(t, q);
       const Vec3 u = ue.transpose() * geometry.tables().p2_values[q];
