@@ -104,7 +104,7 @@ const StepDiagnostics& Simulation::step() {
     next.Y = flow.Y;
     geometry_->move_nodes(to_points(flow.Y));
     w_ = next.u - next.Y / tau;
-    B_ = std::make_unique<ShapeOperatorField>(*geometry_, coloring_, par.shape_operator);
+    B_->update(*geometry_, coloring_);
   } else {
     w_ = next.u;
   }
