@@ -100,11 +100,13 @@ const StepDiagnostics& Simulation::step() {
   measure_dissipation(*geometry_, next, par, d);
   // (3) Move the nodes, (4) lift: nodal values are kept as they are.
   if (par.surface_moves()) {
+    const auto geometry_start = Clock::now();
     next.H = flow.H;
     next.Y = flow.Y;
     geometry_->move_nodes(to_points(flow.Y));
     w_ = next.u - next.Y / tau;
     B_->update(*geometry_, coloring_);
+    d.geometry_s = seconds_since(geometry_start);
   } else {
     w_ = next.u;
   }
@@ -112,7 +114,9 @@ const StepDiagnostics& Simulation::step() {
                 "step " << d.step << " (t = " << d.t << "): a field is NaN or Inf");
   const Real E_previous = diagnostics_.E_total;
   fields_ = std::move(next);
+  const auto measure_start = Clock::now();
   measure_state(*geometry_, *B_, fields_, par, d);
+  d.measure_s = seconds_since(measure_start);
   d.energy_residual = (d.E_total - E_previous) / tau + d.dissipation;
   d.step_s = seconds_since(start);
   VESICLE_CHECK(std::isfinite(d.E_total),

@@ -16,7 +16,7 @@ std::vector<std::string> StepDiagnostics::columns() {
           "H_max", "trB_minus_H_l2", "H_int_phase_minus", "H_int_phase_plus",
           "H_mean_phase_minus", "H_mean_phase_plus", "min_angle", "ch_iterations",
           "flow_iterations", "ch_assembly_s", "ch_solve_s", "flow_assembly_s", "flow_solve_s",
-          "step_s"};
+          "geometry_s", "measure_s", "step_s"};
 }
 
 std::vector<double> StepDiagnostics::values() const {
@@ -25,7 +25,7 @@ std::vector<double> StepDiagnostics::values() const {
           H_min, H_max, trB_minus_H_l2, H_int_phase_minus, H_int_phase_plus, H_mean_phase_minus,
           H_mean_phase_plus, min_angle, static_cast<double>(ch_iterations),
           static_cast<double>(flow_iterations), ch_assembly_s, ch_solve_s, flow_assembly_s,
-          flow_solve_s, step_s};
+          flow_solve_s, geometry_s, measure_s, step_s};
 }
 
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,

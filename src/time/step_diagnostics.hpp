@@ -28,7 +28,10 @@ struct StepDiagnostics {
   Real H_mean_phase_minus = 0, H_mean_phase_plus = 0;  ///< the same divided by the phase areas
   Real min_angle = 0;        ///< smallest angle of the vertex triangulation, degrees
   int ch_iterations = 0, flow_iterations = 0;
-  Real ch_assembly_s = 0, ch_solve_s = 0, flow_assembly_s = 0, flow_solve_s = 0, step_s = 0;
+  /// Wall times: the two assemblies and solves, the geometry update after the move (nodes and
+  /// B_h), the diagnostics of the new state, and the whole step.
+  Real ch_assembly_s = 0, ch_solve_s = 0, flow_assembly_s = 0, flow_solve_s = 0;
+  Real geometry_s = 0, measure_s = 0, step_s = 0;
 
   static std::vector<std::string> columns();
   std::vector<double> values() const;
