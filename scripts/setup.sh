@@ -10,7 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsuitesparse-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libopenblas0-serial libmumps-seq-dev libmetis-dev
+  libopenblas0-serial libmumps-seq-dev libmetis-dev zlib1g-dev
   python3 python3-numpy python3-matplotlib python3-vtk9
 )
 

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <optional>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "cli/simulation_keys.hpp"
@@ -16,6 +18,7 @@
 #include "io/atomic_file.hpp"
 #include "io/config/config_reader.hpp"
 #include "io/config/config_writer.hpp"
+#include "time/checkpoint.hpp"
 
 namespace vesicle::cli {
 
@@ -27,9 +30,19 @@ struct RunOptions {
   std::string config_file;
   std::string output = "vesicle-output";
   std::vector<std::string> overrides;
+  std::string restart;
   bool overwrite = false;
   bool quiet = false;
 };
+
+// Keys a restart may change: when and how the run stops and what it writes, not the physics
+// or the discretization (those would make the continued run a different run).
+const std::set<std::string>& restart_keys() {
+  static const std::set<std::string> keys = {
+      "t_end", "max_steps", "t_max", "K0", "equilibrium_kinetic_tol",
+      "equilibrium_energy_rate_tol", "output_interval", "checkpoint_interval", "max_retries"};
+  return keys;
+}
 
 std::atomic<bool> interrupted{false};
 extern "C" void on_signal(int) { interrupted.store(true); }
@@ -51,6 +64,14 @@ void prepare_output(const fs::path& dir, bool overwrite) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   VESICLE_CHECK(!ec, "cannot create output folder '" << dir.string() << "': " << ec.message());
+  if (overwrite) {
+    // A replaced run must not leave checkpoints or snapshots a restart would mix in.
+    fs::remove_all(dir / "checkpoints", ec);
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with("fields_") && name.ends_with(".vtu")) fs::remove(entry.path(), ec);
+    }
+  }
   const fs::path probe = dir / ".vesicle-write-test";
   try {
     write_file_atomically(probe, "");
@@ -83,36 +104,116 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
+// The newest checkpoint of `dir` that reads back intact (a corrupt newest one is reported and
+// the one before it used).
+std::pair<Checkpoint, fs::path> newest_valid_checkpoint(const fs::path& dir) {
+  const std::vector<fs::path> paths = list_checkpoints(dir);
+  VESICLE_CHECK(!paths.empty(), "cannot restart: '" << dir.string()
+                                                    << "' holds no checkpoints/checkpoint_*.vckp");
+  std::string problems;
+  for (const fs::path& path : paths) {
+    try {
+      return {read_checkpoint(path), path};
+    } catch (const Error& e) {
+      fmt::print(stderr, "vesicle: warning: {}; trying an older checkpoint\n", e.what());
+      problems += std::string(problems.empty() ? "" : "; ") + e.what();
+    }
+  }
+  VESICLE_THROW("cannot restart from '" << dir.string() << "': no valid checkpoint (" << problems
+                                        << ")");
+}
+
+Config restart_config(const Checkpoint& checkpoint, const fs::path& path,
+                      const std::vector<std::string>& overrides) {
+  Config config(simulation_schema());
+  apply_toml_text(config, checkpoint.config, path.string() + " (configuration)");
+  for (const std::string& assignment : overrides) {
+    std::string key = assignment.substr(0, assignment.find('='));
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    if (!restart_keys().count(key)) {
+      std::string allowed;
+      for (const std::string& k : restart_keys()) allowed += (allowed.empty() ? "" : ", ") + k;
+      VESICLE_THROW("--set " << assignment << ": '" << key
+                             << "' cannot change on restart (it would change the physics or the "
+                                "discretization of the run; start a new run instead); a restart "
+                                "may change "
+                             << allowed);
+    }
+    apply_override(config, assignment);
+  }
+  config.check_constraints();
+  return config;
+}
+
 void run(const RunOptions& options) {
-  const std::optional<fs::path> file =
-      options.config_file.empty() ? std::nullopt : std::optional<fs::path>(options.config_file);
-  const Config config = read_config(simulation_schema(), file, options.overrides);
-  const fs::path dir = options.output;
-  prepare_output(dir, options.overwrite);
-  write_file_atomically(dir / "config.toml", to_toml(config));
+  const bool restarting = !options.restart.empty();
+  const fs::path dir = restarting ? fs::path(options.restart) : fs::path(options.output);
+  std::optional<Checkpoint> checkpoint;
+  std::optional<Config> resolved;
+  if (restarting) {
+    VESICLE_CHECK(options.config_file.empty() && !options.overwrite,
+                  "--restart continues the run in its folder with its own configuration: give "
+                  "no config file and no --overwrite");
+    auto [c, path] = newest_valid_checkpoint(dir);
+    resolved.emplace(restart_config(c, path, options.overrides));
+    checkpoint = std::move(c);
+    if (!options.quiet) fmt::print("vesicle run: restarting from {}\n", path.string());
+  } else {
+    const std::optional<fs::path> file =
+        options.config_file.empty() ? std::nullopt : std::optional<fs::path>(options.config_file);
+    resolved.emplace(read_config(simulation_schema(), file, options.overrides));
+    prepare_output(dir, options.overwrite);
+  }
+  const Config& config = *resolved;
+  const std::string config_text = to_toml(config);
+  write_file_atomically(dir / "config.toml", config_text);
 
   SimulationSetup setup = make_simulation_setup(config);
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation simulation(std::move(setup.surface), setup.settings);
+  TimeStepController controller(setup.time_step);
   if (!options.quiet) {
-    fmt::print("vesicle run: {} triangles, {} P2 nodes, tau = {}, to t = {} (output in {})\n",
+    fmt::print("vesicle run: {} triangles, {} P2 nodes, tau = {}{}, to t = {} (output in {})\n",
                simulation.mesh().n_triangles(), simulation.mesh().n_p2_nodes(),
-               setup.settings.tau, setup.stop.t_end, dir.string());
+               setup.settings.tau, setup.time_step.adaptive ? " (adaptive)" : "",
+               setup.stop.t_end, dir.string());
   }
-  simulation.initialize();
-  if (!options.quiet) {
-    fmt::print("initial mesh relaxed in {} solves", simulation.relaxation_iterations());
-    if (simulation.n_gaussians() > 0) fmt::print("; phi1 uses {} Gaussians", simulation.n_gaussians());
-    fmt::print("\n");
+  std::optional<SimulationOutput> output;
+  if (checkpoint) {
+    check_checkpoint_mesh(*checkpoint, simulation.mesh(), dir);
+    simulation.restore(checkpoint->state);
+    controller.restore(checkpoint->controller);
+    output.emplace(SimulationOutput::resume(dir, setup.output_interval, simulation));
+    if (!options.quiet) {
+      fmt::print("continuing at step {}, t = {}\n", simulation.step_count(), simulation.time());
+    }
+  } else {
+    simulation.initialize();
+    if (!options.quiet) {
+      fmt::print("initial mesh relaxed in {} solves", simulation.relaxation_iterations());
+      if (simulation.n_gaussians() > 0) {
+        fmt::print("; phi1 uses {} Gaussians", simulation.n_gaussians());
+      }
+      fmt::print("\n");
+    }
+    output.emplace(dir, setup.output_interval);
+    output->record(simulation);
   }
-  SimulationOutput output(dir, setup.output_interval);
-  output.record(simulation);
+  CheckpointWriter checkpoints(dir, config_text, setup.checkpoint_interval);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   Progress progress(!options.quiet, setup.stop.t_end);
-  const RunResult result = run_simulation(simulation, output, setup.stop, &interrupted,
-                                          [&](const Simulation& s) { progress.update(s); });
+  RunHooks hooks;
+  hooks.interrupt = &interrupted;
+  hooks.on_step = [&](const Simulation& s) { progress.update(s); };
+  hooks.on_notice = [&](const std::string& text) {
+    progress.finish();
+    fmt::print(stderr, "vesicle: {}\n", text);
+  };
+  hooks.checkpoints = &checkpoints;
+  const RunResult result = run_simulation(simulation, *output, setup.stop, controller, hooks);
   progress.finish();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -127,25 +228,35 @@ void run(const RunOptions& options) {
       {"energies", {{"E_K", d.E_K}, {"E_GL", d.E_GL}, {"E_H", d.E_H}, {"E_total", d.E_total}}},
       {"area", d.area},
       {"volume", d.volume},
+      {"tau_last", d.tau},
+      {"retried_steps", result.retries},
+      {"rejected_steps", result.rejected},
       {"n_gaussians", simulation.n_gaussians()},
       {"pre_relaxation_solves", simulation.relaxation_iterations()},
       {"version", version},
       {"parameters", config_json(config)}};
-  if (!result.message.empty()) summary["message"] = result.message;
+  if (checkpoint) summary["restarted_at_step"] = checkpoint->state.step;
+  if (result.reason == StopReason::failure) {
+    summary["message"] = result.message;
+    summary["failed_step"] = result.failed_step;
+    summary["failed_t"] = result.failed_t;
+  }
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 
   if (result.reason == StopReason::failure) {
-    VESICLE_THROW("run failed at step " << simulation.step_count() + 1 << " (t = "
-                                        << simulation.time() << "): " << result.message
-                                        << "; results up to the last good step are in '"
+    VESICLE_THROW("run failed at step " << result.failed_step << " (t = " << result.failed_t
+                                        << "): " << result.message
+                                        << "; results and a checkpoint of the last good step ("
+                                        << simulation.step_count() << ") are in '"
                                         << dir.string() << "'");
   }
   if (!options.quiet) {
     fmt::print("stopped: {} at t = {} after {} steps ({:.1f} s)\n", to_string(result.reason),
                simulation.time(), simulation.step_count(), summary["wall_s"].get<double>());
     fmt::print("results in {}: diagnostics.csv (one row per step), summary.json, config.toml,\n"
-               "  fields.pvd (open in ParaView: phi, mu, u, Pu, p, H, K per node)\n",
-               dir.string());
+               "  fields.pvd (open in ParaView: phi, mu, u, Pu, p, H, K per node), "
+               "checkpoints/ (vesicle run --restart {})\n",
+               dir.string(), dir.string());
   }
   if (result.reason == StopReason::interrupted) throw RunInterrupted{};
 }
@@ -163,6 +274,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--output,-o", options->output, "output folder")->capture_default_str();
   cmd->add_option("--set", options->overrides, "override a key: --set key=value (repeatable)");
   cmd->add_flag("--overwrite", options->overwrite, "replace a run already in the output folder");
+  cmd->add_option("--restart", options->restart,
+                  "continue the run in this folder from its newest valid checkpoint; --set may "
+                  "change only the stopping, output and checkpoint keys (docs/checkpoints.md)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--quiet,-q", options->quiet, "no progress output");
   cmd->callback([options] { run(*options); });
 }

@@ -59,8 +59,18 @@ ConfigSchema make_simulation_schema() {
   s.declare_real   ("equilibrium_energy_rate_tol", 1e-7, R::at_least(0), "1", "equilibrium when |d E_total / dt| is below this and E_K below equilibrium_kinetic_tol; 0 = never");
   s.declare_real   ("t_max",       500.0, R::greater_than(0),  "1", "time cap of a run without critical time (T = infinity is then reported)");
 
+  s.begin_group("time step control");
+  s.declare_boolean("adaptive_tau", false,
+                    "adapt tau to the local error estimate of phi and X (docs/model.md \"Time step control\"); false = fixed tau");
+  s.declare_real   ("tau_tolerance", 1e-3, R::greater_than(0), "1", "adaptive_tau: allowed local error per step, max norm of the change of phi and of the node positions");
+  s.declare_real   ("tau_min",     1e-7, R::greater_than(0),   "1", "smallest time step (adaptive_tau), and the floor of the retries of failed steps");
+  s.declare_real   ("tau_max",     0.1,  R::greater_than(0),   "1", "largest time step (adaptive_tau)");
+  s.declare_integer("max_retries", 3,    R::at_least(0),       "", "a failed step (solver failure, NaN, folded or degenerate mesh) is retried this often, each time with half the time step");
+  s.declare_real   ("min_angle_limit", 2.0, R::closed(0, 60),  "deg", "a step that leaves a mesh angle below this fails (moving surfaces)");
+
   s.begin_group("output");
   s.declare_integer("output_interval", 10, R::at_least(0),     "steps", "write a VTU snapshot every this many steps (and the first and last); 0 = first and last only");
+  s.declare_integer("checkpoint_interval", 100, R::at_least(0), "steps", "write a checkpoint (for `vesicle run --restart`) every this many steps and at every stop; 0 = at the stop only. The last two are kept");
 
   s.begin_group("scheme");
   s.declare_boolean("gl_normal_force", true,
@@ -90,6 +100,13 @@ ConfigSchema make_simulation_schema() {
     VESICLE_CHECK(c.get_real("t_end") <= c.get_real("t_max"),
                   "t_end must not exceed t_max: " << c.describe("t_end") << ", "
                                                   << c.describe("t_max"));
+  });
+  s.add_check("tau_min <= tau <= tau_max", [](const Config& c) {
+    VESICLE_CHECK(c.get_real("tau_min") <= c.get_real("tau") &&
+                      (!c.get_bool("adaptive_tau") || c.get_real("tau") <= c.get_real("tau_max")),
+                  "the time steps must satisfy tau_min <= tau (<= tau_max when adaptive_tau): "
+                      << c.describe("tau_min") << ", " << c.describe("tau") << ", "
+                      << c.describe("tau_max"));
   });
   s.add_check("tau <= t_end when an end time is set", [](const Config& c) {
     VESICLE_CHECK(c.get_real("t_end") == 0 || c.get_real("tau") <= c.get_real("t_end"),

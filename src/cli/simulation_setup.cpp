@@ -42,7 +42,8 @@ InitialPhase initial_phase(const std::string& name) {
 }  // namespace
 
 SimulationSetup make_simulation_setup(const Config& c) {
-  SimulationSetup setup{make_surface(c), {}, {}, static_cast<int>(c.get_int("output_interval"))};
+  SimulationSetup setup{make_surface(c)};
+  setup.output_interval = static_cast<int>(c.get_int("output_interval"));
   ModelParameters& m = setup.settings.model;
   m.eps = c.get_real("eps");
   m.m = c.get_real("m");
@@ -70,6 +71,16 @@ SimulationSetup make_simulation_setup(const Config& c) {
   s.linear_solver = c.get_string("linear_solver");
   s.relax_max_iterations = static_cast<int>(c.get_int("pre_relax_steps"));
   s.relax_tolerance = c.get_real("pre_relax_tol");
+  s.min_angle_limit = c.get_real("min_angle_limit");
+
+  TimeStepSettings& ts = setup.time_step;
+  ts.adaptive = c.get_bool("adaptive_tau");
+  ts.tau = s.tau;
+  ts.tolerance = c.get_real("tau_tolerance");
+  ts.tau_min = c.get_real("tau_min");
+  ts.tau_max = c.get_real("tau_max");
+  ts.max_retries = static_cast<int>(c.get_int("max_retries"));
+  setup.checkpoint_interval = static_cast<int>(c.get_int("checkpoint_interval"));
 
   StopCriteria& stop = setup.stop;
   const Real t_end = c.get_real("t_end");

@@ -9,7 +9,9 @@ struct SimulationSetup {
   SurfaceMeshData surface;
   SimulationSettings settings;
   StopCriteria stop;
+  TimeStepSettings time_step;
   int output_interval = 10;
+  int checkpoint_interval = 100;
 };
 
 /// Builds (or reads) the surface and translates every key of simulation_schema().

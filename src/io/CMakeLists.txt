@@ -21,6 +21,8 @@ add_library(vesicle_io STATIC
   csv_writer.cpp
   pvd_writer.cpp
   vtk_writer.cpp
+  record_file.cpp
 )
 target_link_libraries(vesicle_io PUBLIC vesicle_mesh)
 target_link_libraries(vesicle_io PUBLIC tomlplusplus::tomlplusplus)
+target_link_libraries(vesicle_io PRIVATE ZLIB::ZLIB)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <fstream>
 #include <iterator>
 #include <set>
 #include <utility>
@@ -85,6 +86,35 @@ CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> column
 
 CsvWriter::~CsvWriter() {
   if (fd_ >= 0) ::close(fd_);  // every row is already with the kernel; nothing left to flush
+}
+
+CsvWriter CsvWriter::reopen(std::filesystem::path path, std::vector<std::string> columns,
+                            std::size_t keep_rows) {
+  check_columns(path, columns);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(detail::system_error_message("cannot open", path, errno));
+  std::string header;
+  std::getline(in, header);
+  VESICLE_CHECK(header + "\n" == header_line(columns),
+                "'" << path.string() << "' line 1: the columns differ from this run's ("
+                    << header.substr(0, 60) << "...); it was not written by this vesicle");
+  std::string kept = header_line(columns), line;
+  std::size_t rows = 0;
+  // A last line without '\n' was cut off by a crash: never kept.
+  while (rows < keep_rows && std::getline(in, line) && !in.eof()) {
+    kept += line + "\n";
+    ++rows;
+  }
+  VESICLE_CHECK(rows == keep_rows, "'" << path.string() << "' has " << rows
+                                       << " complete rows, the restart needs " << keep_rows);
+  in.close();
+  write_file_atomically(path, kept);
+  CsvWriter writer;
+  writer.path_ = std::move(path);
+  writer.columns_ = std::move(columns);
+  writer.fd_ = ::open(writer.path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (writer.fd_ < 0) throw Error(detail::system_error_message("cannot open", writer.path_, errno));
+  return writer;
 }
 
 CsvWriter::CsvWriter(CsvWriter&& other) noexcept

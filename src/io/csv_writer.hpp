@@ -57,6 +57,12 @@ class CsvValue {
 class CsvWriter {
  public:
   CsvWriter(std::filesystem::path path, std::vector<std::string> columns);
+  /// Continues an existing table (a restart): checks its header is `columns`, keeps the header
+  /// and the first `keep_rows` rows (dropping rows a killed run wrote after its checkpoint, and
+  /// an incomplete last line), rewrites it atomically and appends from there. Throws naming the
+  /// file if the header differs or fewer complete rows exist.
+  static CsvWriter reopen(std::filesystem::path path, std::vector<std::string> columns,
+                          std::size_t keep_rows);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -74,6 +80,7 @@ class CsvWriter {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  CsvWriter() = default;
   template <typename Value>
   void write_values(std::span<const Value> values);
 

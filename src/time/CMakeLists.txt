@@ -3,5 +3,7 @@ add_library(vesicle_time STATIC
   simulation.cpp
   simulation_output.cpp
   step_diagnostics.cpp
+  time_step_controller.cpp
+  checkpoint.cpp
 )
 target_link_libraries(vesicle_time PUBLIC vesicle_models vesicle_io)

@@ -1,5 +1,8 @@
 #include "time/run_loop.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -19,16 +22,60 @@ std::string to_string(StopReason reason) {
   return "unknown";
 }
 
+namespace {
+
+void notify(const RunHooks& hooks, const std::string& text) {
+  if (hooks.on_notice) hooks.on_notice(text);
+}
+
+// One accepted step (retrying failures, repeating rejections); false if it failed for good,
+// with the reason in `result`.
+bool advance(Simulation& simulation, TimeStepController& controller, Real t_end,
+             const RunHooks& hooks, RunResult& result) {
+  const SimulationState before = simulation.state();
+  Real tau = std::min(controller.tau(), t_end - simulation.time());
+  int failures = 0;
+  while (true) {
+    try {
+      simulation.step(tau);
+    } catch (const Error& e) {
+      const Real retry = controller.retry_tau(tau);
+      if (failures < controller.settings().max_retries && retry > 0) {
+        ++failures;
+        ++result.retries;
+        notify(hooks, fmt::format("{}; retrying with tau = {:.4g}", e.what(), retry));
+        tau = retry;
+        continue;
+      }
+      result.reason = StopReason::failure;
+      result.message = e.what();
+      result.failed_step = before.step + 1;
+      result.failed_t = before.t + tau;
+      return false;
+    }
+    const TimeStepController::Verdict verdict = controller.judge(before.fields, simulation.fields(), tau);
+    if (verdict.accepted) return true;
+    ++result.rejected;
+    notify(hooks, fmt::format("step {} rejected: error estimate {:.3g} > tolerance with tau = "
+                              "{:.4g}; retrying with tau = {:.4g}",
+                              before.step + 1, verdict.error, tau, controller.tau()));
+    simulation.restore(before);
+    tau = std::min(controller.tau(), t_end - simulation.time());
+  }
+}
+
+}  // namespace
+
 RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
-                         const StopCriteria& criteria, const std::atomic<bool>* interrupt,
-                         const std::function<void(const Simulation&)>& on_step) {
+                         const StopCriteria& criteria, TimeStepController& controller,
+                         const RunHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
-  const Real tau = simulation.settings().tau;
   // Steps end at t_end up to round-off of the accumulated time.
-  const Real t_stop = criteria.t_end - 1e-9 * tau;
+  const Real t_stop = criteria.t_end - 1e-9 * controller.settings().tau;
+  CheckpointWriter* checkpoints = hooks.checkpoints;
   while (true) {
-    if (interrupt && interrupt->load()) {
+    if (hooks.interrupt && hooks.interrupt->load()) {
       result.reason = StopReason::interrupted;
       break;
     }
@@ -41,28 +88,28 @@ RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
       break;
     }
     const Real E_previous = simulation.diagnostics().E_total;
-    try {
-      simulation.step();
-    } catch (const Error& e) {
-      result.reason = StopReason::failure;
-      result.message = e.what();
-      break;
-    }
+    if (!advance(simulation, controller, criteria.t_end, hooks, result)) break;
     const StepDiagnostics& d = simulation.diagnostics();
     output.record(simulation);
-    if (on_step) on_step(simulation);
+    if (hooks.on_step) hooks.on_step(simulation);
     if (d.K_min < criteria.K0) {
       result.reason = StopReason::critical_time;
       result.T = d.t;
       break;
     }
     if (d.E_K < criteria.kinetic_tolerance &&
-        std::abs(d.E_total - E_previous) / tau < criteria.energy_rate_tolerance) {
+        std::abs(d.E_total - E_previous) / d.tau < criteria.energy_rate_tolerance) {
       result.reason = StopReason::equilibrium;
       break;
     }
+    if (checkpoints && checkpoints->interval() > 0 &&
+        simulation.step_count() % checkpoints->interval() == 0) {
+      checkpoints->write(simulation, controller);
+      simulation.refresh_solvers();
+    }
   }
   if (simulation.step_count() > 0) output.record_fields_if_missing(simulation);
+  if (checkpoints) checkpoints->write(simulation, controller);
   result.wall_seconds =
       std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
   return result;

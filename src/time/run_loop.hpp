@@ -1,11 +1,14 @@
 #pragma once
-// The time loop with the stopping rules of MODEL.md 4.
+// The time loop with the stopping rules of MODEL.md 4, step size control, retries of failed
+// steps and checkpoints.
 #include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
 
+#include "time/checkpoint.hpp"
 #include "time/simulation_output.hpp"
+#include "time/time_step_controller.hpp"
 
 namespace vesicle {
 
@@ -24,15 +27,34 @@ struct RunResult {
   StopReason reason = StopReason::end_time;
   std::optional<Real> T;  ///< the critical time, if reached
   std::string message;    ///< what failed, for "failure"
+  Index failed_step = 0;  ///< the step that failed (for "failure")
+  Real failed_t = 0;      ///< the time that step would have reached
+  int retries = 0;        ///< failed steps retried with a smaller tau
+  int rejected = 0;       ///< steps rejected by the step size controller
   Real wall_seconds = 0;
 };
 
-/// Runs from the simulation's current state until a stopping rule fires, recording every step
-/// in `output`. A failed step (vesicle::Error) ends the run with reason "failure" and the
-/// message; the output keeps every completed step. `interrupt`, if given, is polled between
-/// steps (set by a SIGINT/SIGTERM handler). `on_step` is called after every recorded step.
+/// Optional parts of a run.
+struct RunHooks {
+  /// Polled between steps (set by a SIGINT/SIGTERM handler): the run stops after the current
+  /// step with reason "interrupted".
+  const std::atomic<bool>* interrupt = nullptr;
+  /// Called after every recorded step.
+  std::function<void(const Simulation&)> on_step;
+  /// Called for every retried or rejected step, with a one-line description.
+  std::function<void(const std::string&)> on_notice;
+  /// Writes checkpoints every interval steps and at the stop (also after a failure: of the last
+  /// good step). After each checkpoint the solvers are refreshed (see Simulation).
+  CheckpointWriter* checkpoints = nullptr;
+};
+
+/// Runs from the simulation's current state until a stopping rule fires, recording every
+/// accepted step in `output`. The steps have the controller's tau, the last one shortened to
+/// end at t_end. A step that throws vesicle::Error is retried with the controller's retry tau
+/// up to max_retries times; then the run ends with reason "failure" and the message. The
+/// output and the checkpoints keep every completed step.
 RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
-                         const StopCriteria& criteria, const std::atomic<bool>* interrupt = nullptr,
-                         const std::function<void(const Simulation&)>& on_step = {});
+                         const StopCriteria& criteria, TimeStepController& controller,
+                         const RunHooks& hooks = {});
 
 }  // namespace vesicle

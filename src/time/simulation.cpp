@@ -1,15 +1,35 @@
 #include "time/simulation.hpp"
 
+#include <fmt/core.h>
+
 #include <cmath>
+#include <initializer_list>
 
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "mesh/surface_folds.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/material_functions.hpp"
 
 namespace vesicle {
+
+namespace {
+struct NamedField {
+  const char* name;
+  const VecX* values;
+};
+void check_finite(const StepDiagnostics& d, std::initializer_list<NamedField> fields) {
+  for (const NamedField& f : fields) {
+    for (Index i = 0; i < f.values->size(); ++i) {
+      VESICLE_CHECK(std::isfinite((*f.values)[i]), "step " << d.step << " (t = " << d.t << "): "
+                                                           << f.name << " is not finite (entry "
+                                                           << i << " = " << (*f.values)[i] << ")");
+    }
+  }
+}
+}  // namespace
 
 Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
     : surface_(std::move(surface)),
@@ -18,6 +38,10 @@ Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
           surface_.mesh, surface_.nodes, triangle_quadrature(settings_.quadrature_degree))),
       coloring_(surface_.mesh) {
   VESICLE_CHECK(settings_.tau > 0, "time step tau must be > 0, got " << settings_.tau);
+  make_solvers();
+}
+
+void Simulation::make_solvers() {
   const ModelParameters& par = settings_.model;
   if (par.has_phase_field()) {
     cahn_hilliard_ = std::make_unique<CahnHilliardStep>(
@@ -25,6 +49,35 @@ Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
   }
   flow_ = std::make_unique<SurfaceFlowStep>(surface_.mesh, par,
                                             make_linear_solver(settings_.linear_solver));
+}
+
+void Simulation::refresh_solvers() { make_solvers(); }
+
+SimulationState Simulation::state() const {
+  return {geometry_->nodes(), fields_, w_, t_, step_, diagnostics_, relaxation_iterations_,
+          n_gaussians_};
+}
+
+void Simulation::restore(const SimulationState& state) {
+  const Index n = surface_.mesh.n_p2_nodes();
+  VESICLE_CHECK(state.nodes.rows() == n && state.fields.phi.size() == n &&
+                    state.fields.u.size() == 3 * n && state.w.size() == 3 * n,
+                "cannot restore a state of " << state.nodes.rows() << " nodes on a mesh of "
+                                             << n << " P2 nodes");
+  geometry_->set_nodes(state.nodes);
+  if (B_) {
+    B_->update(*geometry_, coloring_);
+  } else {
+    B_ = std::make_unique<ShapeOperatorField>(*geometry_, coloring_,
+                                              settings_.model.shape_operator);
+  }
+  fields_ = state.fields;
+  w_ = state.w;
+  t_ = state.t;
+  step_ = state.step;
+  diagnostics_ = state.diagnostics;
+  relaxation_iterations_ = state.relaxation_iterations;
+  n_gaussians_ = state.n_gaussians;
 }
 
 const StepDiagnostics& Simulation::initialize() {
@@ -68,11 +121,13 @@ const StepDiagnostics& Simulation::initialize() {
   return diagnostics_;
 }
 
-const StepDiagnostics& Simulation::step() {
+const StepDiagnostics& Simulation::step(Real tau) {
   VESICLE_CHECK(B_ != nullptr, "Simulation::step called before initialize()");
+  VESICLE_CHECK(tau > 0, "time step tau must be > 0, got " << tau);
   const auto start = Clock::now();
   const ModelParameters& par = settings_.model;
-  const Real tau = settings_.tau;
+  // The move below changes the geometry before the last checks: keep what restores it.
+  const Points nodes_before = geometry_->nodes();
   StepDiagnostics d;
   d.step = step_ + 1;
   d.t = t_ + tau;
@@ -98,33 +153,55 @@ const StepDiagnostics& Simulation::step() {
   d.flow_assembly_s = flow.assembly_seconds;
   d.flow_solve_s = flow.solve_seconds;
   measure_dissipation(*geometry_, next, par, d);
+  check_finite(d, {{"phi", &next.phi}, {"mu", &next.mu}, {"u", &next.u}, {"p", &next.p},
+                   {"H", &flow.H}, {"Y", &flow.Y}});
   // (3) Move the nodes, (4) lift: nodal values are kept as they are.
-  if (par.surface_moves()) {
+  const bool moves = par.surface_moves();
+  try {
     const auto geometry_start = Clock::now();
-    next.H = flow.H;
-    next.Y = flow.Y;
-    geometry_->move_nodes(to_points(flow.Y));
-    w_ = next.u - next.Y / tau;
-    B_->update(*geometry_, coloring_);
+    if (moves) {
+      next.H = flow.H;
+      next.Y = flow.Y;
+      geometry_->move_nodes(to_points(flow.Y));
+      check_moved_mesh(d);
+      B_->update(*geometry_, coloring_);
+    }
     d.geometry_s = seconds_since(geometry_start);
-  } else {
-    w_ = next.u;
+    const auto measure_start = Clock::now();
+    measure_state(*geometry_, *B_, next, par, d);
+    d.measure_s = seconds_since(measure_start);
+    VESICLE_CHECK(std::isfinite(d.E_total),
+                  "step " << d.step << " (t = " << d.t << "): the total energy is not finite");
+    VESICLE_CHECK(!moves || d.min_angle >= settings_.min_angle_limit,
+                  "step " << d.step << " (t = " << d.t << "): mesh quality collapsed, min angle "
+                          << d.min_angle << " deg < min_angle_limit "
+                          << settings_.min_angle_limit << " deg");
+  } catch (const Error&) {
+    if (moves) {
+      geometry_->set_nodes(nodes_before);
+      B_->update(*geometry_, coloring_);
+    }
+    throw;
   }
-  VESICLE_CHECK(next.phi.allFinite() && next.u.allFinite() && next.p.allFinite(),
-                "step " << d.step << " (t = " << d.t << "): a field is NaN or Inf");
-  const Real E_previous = diagnostics_.E_total;
-  fields_ = std::move(next);
-  const auto measure_start = Clock::now();
-  measure_state(*geometry_, *B_, fields_, par, d);
-  d.measure_s = seconds_since(measure_start);
-  d.energy_residual = (d.E_total - E_previous) / tau + d.dissipation;
+  w_ = moves ? VecX(next.u - next.Y / tau) : next.u;
+  d.energy_residual = (d.E_total - diagnostics_.E_total) / tau + d.dissipation;
   d.step_s = seconds_since(start);
-  VESICLE_CHECK(std::isfinite(d.E_total),
-                "step " << d.step << " (t = " << d.t << "): the total energy is not finite");
+  fields_ = std::move(next);
   diagnostics_ = d;
   t_ = d.t;
   ++step_;
   return diagnostics_;
+}
+
+void Simulation::check_moved_mesh(const StepDiagnostics& d) const {
+  check_surface_geometry(surface_.mesh, geometry_->nodes(),
+                         fmt::format("step {} (t = {})", d.step, d.t));
+  if (const auto fold = find_fold(surface_.mesh, geometry_->nodes())) {
+    VESICLE_THROW("step " << d.step << " (t = " << d.t << "): the mesh folded at edge "
+                          << fold->edge << " (triangles " << fold->triangles[0] << " and "
+                          << fold->triangles[1] << " face opposite ways, normal cosine "
+                          << fold->normal_cosine << ")");
+  }
 }
 
 }  // namespace vesicle

@@ -30,6 +30,20 @@ struct SimulationSettings {
   std::string linear_solver = "lagged_mumps";
   Real relax_tolerance = 1e-5;    ///< pre-relaxation stops when max |Y| < this times max edge
   int relax_max_iterations = 100;
+  Real min_angle_limit = 2;       ///< degrees: a moving-surface step whose mesh has a smaller angle fails
+};
+
+/// Everything the next step depends on besides the settings and the mesh connectivity: what a
+/// checkpoint stores and what a rejected step goes back to.
+struct SimulationState {
+  Points nodes;                ///< P2 node positions of S^n
+  SurfaceFields fields;        ///< phi^n, mu^n, u^n, p^n, H^n, Y^n
+  VecX w;                      ///< w^n = u^n - Y^n / tau_n
+  Real t = 0;
+  Index step = 0;
+  StepDiagnostics diagnostics; ///< of step n (E^n enters the energy residual of step n+1)
+  int relaxation_iterations = 0;
+  int n_gaussians = 0;
 };
 
 class Simulation {
@@ -42,9 +56,20 @@ class Simulation {
   /// Pre-relaxes the mesh of a moving surface (MODEL.md 3.3 "First step"), sets the initial
   /// fields on the relaxed nodes and measures step 0.
   const StepDiagnostics& initialize();
-  /// One time step of MODEL.md 3.4. Throws vesicle::Error if a solve fails or a field is not
-  /// finite; the state is then that of the last good step.
-  const StepDiagnostics& step();
+  /// One time step of MODEL.md 3.4 of length tau. Throws vesicle::Error if a solve fails, a
+  /// field is not finite, or the moved mesh is degenerate, folded or below min_angle_limit; the
+  /// state is then that of the last good step.
+  const StepDiagnostics& step(Real tau);
+  /// step(settings().tau)
+  const StepDiagnostics& step() { return step(settings_.tau); }
+
+  SimulationState state() const;
+  /// Continues from `state` (of this mesh): a rejected step's predecessor or a checkpoint.
+  /// Valid before initialize() too (a restart does not initialize).
+  void restore(const SimulationState& state);
+  /// Drops the solvers' lagged factorizations, so the next step factorizes afresh, as a run
+  /// restarted here does: done at every checkpoint, it makes restarts bitwise reproducible.
+  void refresh_solvers();
 
   const StepDiagnostics& diagnostics() const { return diagnostics_; }
   const SurfaceGeometry& geometry() const { return *geometry_; }
@@ -59,6 +84,9 @@ class Simulation {
   int n_gaussians() const { return n_gaussians_; }
 
  private:
+  void make_solvers();
+  void check_moved_mesh(const StepDiagnostics& d) const;
+
   SurfaceMeshData surface_;
   SimulationSettings settings_;
   std::unique_ptr<SurfaceGeometry> geometry_;

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <regex>
+
 #include "common/error.hpp"
 #include "io/vtk_writer.hpp"
 
@@ -21,6 +23,35 @@ SimulationOutput::SimulationOutput(std::filesystem::path directory, int output_i
       output_interval_(output_interval),
       diagnostics_(ensure_directory(directory_) / "diagnostics.csv", StepDiagnostics::columns()),
       pvd_(PvdWriter::create(directory_ / "fields.pvd")) {}
+
+SimulationOutput::SimulationOutput(std::filesystem::path directory, int output_interval,
+                                   CsvWriter diagnostics, PvdWriter pvd)
+    : directory_(std::move(directory)),
+      output_interval_(output_interval),
+      diagnostics_(std::move(diagnostics)),
+      pvd_(std::move(pvd)) {}
+
+SimulationOutput SimulationOutput::resume(std::filesystem::path directory, int output_interval,
+                                          const Simulation& simulation) {
+  const Index step = simulation.step_count();
+  CsvWriter diagnostics = CsvWriter::reopen(directory / "diagnostics.csv",
+                                            StepDiagnostics::columns(),
+                                            static_cast<std::size_t>(step) + 1);
+  PvdWriter pvd = PvdWriter::reopen(directory / "fields.pvd");
+  pvd.remove_after(simulation.time());
+  // Snapshots of steps after the checkpoint are no longer listed: remove them so the folder
+  // holds only this run's files.
+  static const std::regex snapshot(R"(fields_(\d+)\.vtu)");
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    std::smatch m;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, m, snapshot) && std::stol(m[1]) > step) {
+      std::filesystem::remove(entry.path());
+    }
+  }
+  return SimulationOutput(std::move(directory), output_interval, std::move(diagnostics),
+                          std::move(pvd));
+}
 
 void SimulationOutput::record(const Simulation& simulation) {
   const std::vector<double> row = simulation.diagnostics().values();

@@ -15,6 +15,10 @@ class SimulationOutput {
   /// Creates `directory` if needed and starts diagnostics.csv and fields.pvd there.
   /// output_interval: write fields every that many steps (and at step 0); 0 = never.
   SimulationOutput(std::filesystem::path directory, int output_interval);
+  /// Continues the output of a run restarted at the simulation's current step: keeps the rows
+  /// and snapshots up to that step and drops what a killed run wrote after it.
+  static SimulationOutput resume(std::filesystem::path directory, int output_interval,
+                                 const Simulation& simulation);
 
   /// Appends the diagnostics row of the simulation's current step and, on output steps
   /// (every output_interval steps, and step 0), its fields.
@@ -26,6 +30,8 @@ class SimulationOutput {
   Index vtu_count() const { return static_cast<Index>(pvd_.entries().size()); }
 
  private:
+  SimulationOutput(std::filesystem::path directory, int output_interval, CsvWriter diagnostics,
+                   PvdWriter pvd);
   void write_fields(const Simulation& simulation);
 
   std::filesystem::path directory_;

@@ -4,28 +4,58 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
+#include "common/error.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/energies.hpp"
 
 namespace vesicle {
 
+namespace {
+// The one list of columns, in diagnostics.csv order: f(name, member) for every member.
+template <typename Diagnostics, typename F>
+void for_each_column(Diagnostics& d, F&& f) {
+  f("step", d.step), f("t", d.t), f("tau", d.tau), f("E_K", d.E_K), f("E_GL", d.E_GL);
+  f("E_H", d.E_H), f("E_total", d.E_total), f("dissipation", d.dissipation);
+  f("energy_residual", d.energy_residual), f("area", d.area), f("volume", d.volume);
+  f("phi_integral", d.phi_integral), f("div_u_l2", d.div_u_l2), f("u_normal_l2", d.u_normal_l2);
+  f("K_min", d.K_min), f("K_max", d.K_max), f("H_min", d.H_min), f("H_max", d.H_max);
+  f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
+  f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
+  f("H_mean_phase_plus", d.H_mean_phase_plus), f("min_angle", d.min_angle);
+  f("ch_iterations", d.ch_iterations), f("flow_iterations", d.flow_iterations);
+  f("ch_assembly_s", d.ch_assembly_s), f("ch_solve_s", d.ch_solve_s);
+  f("flow_assembly_s", d.flow_assembly_s), f("flow_solve_s", d.flow_solve_s);
+  f("geometry_s", d.geometry_s), f("measure_s", d.measure_s), f("step_s", d.step_s);
+}
+}  // namespace
+
 std::vector<std::string> StepDiagnostics::columns() {
-  return {"step", "t", "tau", "E_K", "E_GL", "E_H", "E_total", "dissipation", "energy_residual",
-          "area", "volume", "phi_integral", "div_u_l2", "u_normal_l2", "K_min", "K_max", "H_min",
-          "H_max", "trB_minus_H_l2", "H_int_phase_minus", "H_int_phase_plus",
-          "H_mean_phase_minus", "H_mean_phase_plus", "min_angle", "ch_iterations",
-          "flow_iterations", "ch_assembly_s", "ch_solve_s", "flow_assembly_s", "flow_solve_s",
-          "geometry_s", "measure_s", "step_s"};
+  std::vector<std::string> names;
+  const StepDiagnostics d;
+  for_each_column(d, [&](const char* name, const auto&) { names.emplace_back(name); });
+  return names;
 }
 
 std::vector<double> StepDiagnostics::values() const {
-  return {static_cast<double>(step), t, tau, E_K, E_GL, E_H, E_total, dissipation,
-          energy_residual, area, volume, phi_integral, div_u_l2, u_normal_l2, K_min, K_max,
-          H_min, H_max, trB_minus_H_l2, H_int_phase_minus, H_int_phase_plus, H_mean_phase_minus,
-          H_mean_phase_plus, min_angle, static_cast<double>(ch_iterations),
-          static_cast<double>(flow_iterations), ch_assembly_s, ch_solve_s, flow_assembly_s,
-          flow_solve_s, geometry_s, measure_s, step_s};
+  std::vector<double> v;
+  for_each_column(*this, [&](const char*, const auto& value) {
+    v.push_back(static_cast<double>(value));
+  });
+  return v;
+}
+
+StepDiagnostics StepDiagnostics::from_values(std::span<const double> values) {
+  StepDiagnostics d;
+  VESICLE_CHECK(values.size() == columns().size(), "diagnostics need " << columns().size()
+                                                                       << " values, got "
+                                                                       << values.size());
+  std::size_t i = 0;
+  for_each_column(d, [&](const char*, auto& value) {
+    value = static_cast<std::remove_reference_t<decltype(value)>>(values[i++]);
+  });
+  return d;
 }
 
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,

@@ -1,5 +1,6 @@
 #pragma once
 // The per-step diagnostics of MODEL.md 4 (one row of diagnostics.csv).
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ struct StepDiagnostics {
 
   static std::vector<std::string> columns();
   std::vector<double> values() const;
+  /// The inverse of values() (a checkpoint stores the diagnostics of its step this way).
+  static StepDiagnostics from_values(std::span<const double> values);
 };
 
 /// Fills the quantities of `d` that live on the surface S^n: energies, area, volume, phi

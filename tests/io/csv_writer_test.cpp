@@ -204,6 +204,46 @@ TEST_F(CsvWriterTest, TableIntoMissingFolderNamesThePathAndCreatesNothing) {
   EXPECT_TRUE(files().empty());
 }
 
+// A restart keeps the rows up to its checkpoint, drops later and incomplete ones, appends.
+TEST_F(CsvWriterTest, ReopenKeepsTheFirstRowsAndAppends) {
+  const fs::path path = folder_ / "d.csv";
+  {
+    CsvWriter w(path, {"step", "E"});
+    for (int n = 0; n < 5; ++n) w.write_row({n, 0.5 * n});
+  }
+  std::ofstream(path, std::ios::app) << "5,2.";  // a row cut off by a kill
+  {
+    CsvWriter w = CsvWriter::reopen(path, {"step", "E"}, 3);
+    w.write_row({3, 9.0});
+  }
+  EXPECT_EQ(read_file(path), "step,E\n0,0\n1,0.5\n2,1\n3,9\n");
+  EXPECT_EQ(files(), std::vector<std::string>{"d.csv"});
+}
+
+TEST_F(CsvWriterTest, ReopenRefusesOtherColumnsAndTooFewRows) {
+  const fs::path path = folder_ / "d.csv";
+  {
+    CsvWriter w(path, {"step", "E"});
+    w.write_row({0, 1.0});
+  }
+  try {
+    CsvWriter::reopen(path, {"step", "F"}, 1);
+    FAIL() << "other columns accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("d.csv' line 1: the columns differ"), std::string::npos)
+        << e.what();
+  }
+  try {
+    CsvWriter::reopen(path, {"step", "E"}, 2);
+    FAIL() << "missing rows accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has 1 complete rows, the restart needs 2"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_file(path), "step,E\n0,1\n");  // untouched by the refusals
+}
+
 class AtomicFileTest : public CsvFolder {};
 
 TEST_F(AtomicFileTest, NothingVisibleBeforeCommit) {

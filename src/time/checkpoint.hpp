@@ -1,0 +1,49 @@
+#pragma once
+// Checkpoints: everything a run needs to continue bitwise where it stopped (docs/checkpoints.md).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "time/simulation.hpp"
+#include "time/time_step_controller.hpp"
+
+namespace vesicle {
+
+struct Checkpoint {
+  SimulationState state;
+  TimeStepControllerState controller;
+  std::string config;   ///< the resolved configuration of the run (TOML)
+  std::string version;  ///< of the vesicle that wrote it
+  std::vector<std::int64_t> triangles;  ///< vertex triangles, 3 per triangle (the mesh check)
+};
+
+/// Reads and verifies a checkpoint file (format version, size, checksum, every record's size);
+/// throws vesicle::Error naming the file and what is wrong.
+Checkpoint read_checkpoint(const std::filesystem::path& path);
+/// Throws unless the checkpoint was written on `mesh` (same P2 node count and triangles).
+void check_checkpoint_mesh(const Checkpoint& checkpoint, const TriangleMesh& mesh,
+                           const std::filesystem::path& path);
+
+/// The checkpoints of a run folder, `checkpoints/checkpoint_<step>.vckp`, newest first.
+std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& run_directory);
+
+/// Writes checkpoints of a run into `run_directory/checkpoints/`, keeping the newest `keep`.
+class CheckpointWriter {
+ public:
+  /// interval: write every that many steps (besides the stop); 0 = only at the stop.
+  CheckpointWriter(std::filesystem::path run_directory, std::string config, int interval,
+                   int keep = 2);
+  int interval() const { return interval_; }
+  /// Writes the checkpoint of the simulation's current step (atomically: a kill leaves the
+  /// previous checkpoints intact), then removes all but the newest `keep`.
+  std::filesystem::path write(const Simulation& simulation, const TimeStepController& controller);
+
+ private:
+  std::filesystem::path directory_;
+  std::string config_;
+  int interval_;
+  int keep_;
+};
+
+}  // namespace vesicle

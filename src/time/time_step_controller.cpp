@@ -1,0 +1,62 @@
+#include "time/time_step_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace vesicle {
+
+TimeStepController::TimeStepController(TimeStepSettings settings) : settings_(settings) {
+  const TimeStepSettings& s = settings_;
+  VESICLE_CHECK(s.tau > 0, "time step tau must be > 0, got " << s.tau);
+  VESICLE_CHECK(s.retry_factor > 0 && s.retry_factor < 1,
+                "retry_factor must be in (0, 1), got " << s.retry_factor);
+  if (s.adaptive) {
+    VESICLE_CHECK(s.tolerance > 0, "time step tolerance must be > 0, got " << s.tolerance);
+    VESICLE_CHECK(0 < s.tau_min && s.tau_min <= s.tau && s.tau <= s.tau_max,
+                  "time steps must satisfy 0 < tau_min <= tau <= tau_max, got "
+                      << s.tau_min << ", " << s.tau << ", " << s.tau_max);
+    VESICLE_CHECK(s.max_growth >= 1 && s.max_shrink > 0 && s.max_shrink <= 1,
+                  "need max_growth >= 1 and 0 < max_shrink <= 1, got " << s.max_growth << ", "
+                                                                         << s.max_shrink);
+  }
+  state_.tau = s.tau;
+}
+
+TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& before,
+                                                      const SurfaceFields& after, Real tau) {
+  const TimeStepSettings& s = settings_;
+  const VecX dphi = after.phi - before.phi;
+  Verdict verdict;
+  if (!s.adaptive) {
+    state_.tau = s.tau;
+  } else if (state_.previous_tau == 0) {
+    state_.tau = tau;  // nothing to extrapolate from yet
+  } else {
+    const Real r = tau / state_.previous_tau;
+    Real change = (dphi - r * state_.previous_dphi).lpNorm<Eigen::Infinity>();
+    const VecX& Y = after.Y;
+    if (Y.size() > 0 && before.Y.size() == Y.size()) {
+      change = std::max(change, (Y - r * before.Y).lpNorm<Eigen::Infinity>());
+    }
+    verdict.error = tau / (tau + state_.previous_tau) * change;
+    verdict.accepted = verdict.error <= s.tolerance || tau <= s.tau_min * (1 + 1e-12);
+    const Real factor =
+        verdict.error > 0 ? s.safety * std::sqrt(s.tolerance / verdict.error) : s.max_growth;
+    state_.tau = std::clamp(tau * std::clamp(factor, s.max_shrink, s.max_growth), s.tau_min,
+                            s.tau_max);
+  }
+  if (verdict.accepted) {
+    state_.previous_tau = tau;
+    state_.previous_dphi = dphi;
+  }
+  return verdict;
+}
+
+Real TimeStepController::retry_tau(Real tau) const {
+  const Real smaller = tau * settings_.retry_factor;
+  return smaller >= settings_.tau_min ? smaller : 0.0;
+}
+
+}  // namespace vesicle

@@ -1,0 +1,60 @@
+#pragma once
+// The step size: fixed, or adapted to an estimate of the local time discretization error, with
+// failed steps retried at a smaller tau (docs/model.md "Time step control").
+#include "models/surface_fields.hpp"
+
+namespace vesicle {
+
+struct TimeStepSettings {
+  bool adaptive = false;
+  Real tau = 1e-3;          ///< the fixed step; the first step when adaptive
+  Real tolerance = 1e-3;    ///< adaptive: allowed local error per step (max norm of phi and X)
+  Real tau_min = 1e-7;      ///< adaptive: smallest step; also the floor of failure retries
+  Real tau_max = 1e-1;      ///< adaptive: largest step
+  Real max_growth = 2;      ///< adaptive: tau grows by at most this factor per step
+  Real max_shrink = 0.2;    ///< adaptive: tau shrinks by at most this factor per step
+  Real safety = 0.9;        ///< adaptive: the proposal aims at safety * tolerance
+  int max_retries = 3;      ///< a step that fails (solver, NaN, mesh) is retried this often ...
+  Real retry_factor = 0.5;  ///< ... each time with tau times this factor
+};
+
+/// What the controller carries from step to step (saved in checkpoints).
+struct TimeStepControllerState {
+  Real tau = 0;              ///< the step proposed next
+  Real previous_tau = 0;     ///< tau of the last accepted step (0 before the first)
+  VecX previous_dphi;        ///< phi^{n-1} - phi^{n-2} of the last accepted step
+};
+
+/// Estimates the local error of the first-order scheme by comparing each step's increments of
+/// phi and of the nodes X (Y^n) with the linear extrapolation of the previous increments:
+///   e = tau_n / (tau_n + tau_{n-1}) * max(|dphi_n - r dphi_{n-1}|_inf, |Y_n - r Y_{n-1}|_inf),
+/// r = tau_n / tau_{n-1} (the Milne estimate of backward Euler with a linear predictor, e ~
+/// tau^2 x''/2). The step is rejected if e > tolerance; the next tau is
+///   tau * clamp(safety * sqrt(tolerance / e), max_shrink, max_growth), within [tau_min, tau_max].
+class TimeStepController {
+ public:
+  explicit TimeStepController(TimeStepSettings settings);
+
+  /// The length of the next step.
+  Real tau() const { return state_.tau; }
+  struct Verdict {
+    bool accepted = true;
+    Real error = 0;  ///< the estimate e (0 for a fixed step or the first step)
+  };
+  /// After a step of length `tau` from the fields `before` to `after`: accepts or rejects it and
+  /// sets the next tau. A step at tau_min is always accepted.
+  Verdict judge(const SurfaceFields& before, const SurfaceFields& after, Real tau);
+  /// After a failed step of length `tau`: the tau to retry with, or 0 if retrying would go
+  /// below tau_min.
+  Real retry_tau(Real tau) const;
+
+  const TimeStepSettings& settings() const { return settings_; }
+  const TimeStepControllerState& state() const { return state_; }
+  void restore(TimeStepControllerState state) { state_ = std::move(state); }
+
+ private:
+  TimeStepSettings settings_;
+  TimeStepControllerState state_;
+};
+
+}  // namespace vesicle

@@ -1,0 +1,165 @@
+// Checkpoint and restart at the level of the time loop: a run continued from a checkpoint file
+// reproduces the uninterrupted run bitwise (the lagged factorizations are refreshed at every
+// checkpoint, as a restarted process has none), the controller state included; a failed step
+// leaves the last good state and a checkpoint of it.
+#include "time/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+#include "mesh/icosphere.hpp"
+#include "run_fixtures.hpp"
+#include "temporary_folder.hpp"
+#include "time/run_loop.hpp"
+
+namespace vesicle {
+namespace {
+
+class CheckpointTest : public testing::TemporaryFolderTest {
+ protected:
+  static SimulationSettings settings() {
+    SimulationSettings s = testing::coarse_settings(0.01);
+    s.linear_solver = "lagged_mumps";  // history-dependent solves: the hard case
+    return s;
+  }
+  static TimeStepSettings adaptive() {
+    TimeStepSettings t;
+    t.adaptive = true;
+    t.tau = 0.01;
+    t.tolerance = 1e-3;
+    return t;
+  }
+  RunResult run(Simulation& simulation, TimeStepController& controller,
+                const std::filesystem::path& dir, Index max_steps, bool fresh) {
+    std::optional<SimulationOutput> output;
+    if (fresh) {
+      simulation.initialize();
+      output.emplace(dir, 1);
+      output->record(simulation);
+    } else {
+      output.emplace(SimulationOutput::resume(dir, 1, simulation));
+    }
+    CheckpointWriter checkpoints(dir, "config = 'test'\n", 2);
+    StopCriteria stop;
+    stop.t_end = 1;
+    stop.max_steps = max_steps;
+    RunHooks hooks;
+    hooks.checkpoints = &checkpoints;
+    return run_simulation(simulation, *output, stop, controller, hooks);
+  }
+};
+
+void expect_same_state(const SimulationState& a, const SimulationState& b) {
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.t, b.t);
+  EXPECT_TRUE(a.nodes == b.nodes);
+  EXPECT_TRUE(a.fields.phi == b.fields.phi);
+  EXPECT_TRUE(a.fields.mu == b.fields.mu);
+  EXPECT_TRUE(a.fields.u == b.fields.u);
+  EXPECT_TRUE(a.fields.p == b.fields.p);
+  EXPECT_TRUE(a.fields.H == b.fields.H);
+  EXPECT_TRUE(a.fields.Y == b.fields.Y);
+  EXPECT_TRUE(a.w == b.w);
+  EXPECT_EQ(a.diagnostics.E_total, b.diagnostics.E_total);
+  EXPECT_EQ(a.diagnostics.energy_residual, b.diagnostics.energy_residual);
+  EXPECT_EQ(a.diagnostics.K_min, b.diagnostics.K_min);
+  EXPECT_EQ(a.diagnostics.flow_iterations, b.diagnostics.flow_iterations);
+}
+
+TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
+  const auto full = folder_ / "full", part = folder_ / "part";
+  Simulation a(make_icosphere(2), settings());
+  TimeStepController ca(adaptive());
+  EXPECT_EQ(run(a, ca, full, 6, true).reason, StopReason::max_steps);
+
+  Simulation b(make_icosphere(2), settings());
+  TimeStepController cb(adaptive());
+  run(b, cb, part, 4, true);
+  ASSERT_EQ(list_checkpoints(part).size(), 2u);  // steps 4 and 2: the last two kept
+  const Checkpoint c = read_checkpoint(list_checkpoints(part).front());
+  EXPECT_EQ(c.state.step, 4);
+  Simulation restarted(make_icosphere(2), settings());
+  check_checkpoint_mesh(c, restarted.mesh(), part);
+  restarted.restore(c.state);
+  TimeStepController cr(adaptive());
+  cr.restore(c.controller);
+  run(restarted, cr, part, 6, false);
+
+  expect_same_state(a.state(), restarted.state());
+  EXPECT_EQ(ca.tau(), cr.tau());
+  EXPECT_NE(a.diagnostics().tau, 0.01);  // the controller did change tau on the way
+  // The diagnostics files agree except for the wall-time columns.
+  const auto strip_times = [](const std::string& csv) {
+    std::string out, line;
+    std::istringstream in(csv);
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::string cell;
+      std::istringstream l(line);
+      while (std::getline(l, cell, ',')) cells.push_back(cell);
+      cells.resize(cells.size() - 7);  // ch_assembly_s ... step_s: wall times
+      for (const std::string& x : cells) out += x + ",";
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(strip_times(testing::read_file(full / "diagnostics.csv")),
+            strip_times(testing::read_file(part / "diagnostics.csv")));
+  EXPECT_EQ(testing::read_file(full / "fields_000006.vtu"),
+            testing::read_file(part / "fields_000006.vtu"));
+}
+
+TEST_F(CheckpointTest, CheckpointOfAnotherMeshIsRefused) {
+  Simulation a(make_icosphere(1), settings());
+  TimeStepController ca(adaptive());
+  run(a, ca, folder_, 2, true);
+  const Checkpoint c = read_checkpoint(list_checkpoints(folder_).front());
+  Simulation other(make_icosphere(2), settings());
+  try {
+    check_checkpoint_mesh(c, other.mesh(), folder_);
+    FAIL() << "a level-1 checkpoint was accepted for a level-2 mesh";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("was written on another mesh (80 triangles) than the "
+                                         "configuration's (320 triangles)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A step that cannot succeed (tau far beyond what the mesh motion allows: the retries at
+// smaller tau fail too) ends the run with the reason, leaves the state of the last good step
+// and a checkpoint of it.
+TEST_F(CheckpointTest, FailedStepKeepsTheLastGoodStateAndItsCheckpoint) {
+  SimulationSettings s = settings();
+  s.min_angle_limit = 60;  // every moved mesh fails the quality check
+  Simulation a(make_icosphere(2), s);
+  TimeStepSettings t;
+  t.tau = 0.01;
+  t.max_retries = 2;
+  TimeStepController c(t);
+  a.initialize();
+  const SimulationState initial = a.state();
+  SimulationOutput output(folder_, 1);
+  output.record(a);
+  CheckpointWriter checkpoints(folder_, "", 10);
+  RunHooks hooks;
+  hooks.checkpoints = &checkpoints;
+  int notices = 0;
+  hooks.on_notice = [&](const std::string&) { ++notices; };
+  StopCriteria stop;
+  stop.t_end = 1;
+  const RunResult r = run_simulation(a, output, stop, c, hooks);
+  EXPECT_EQ(r.reason, StopReason::failure);
+  EXPECT_EQ(r.retries, 2);
+  EXPECT_EQ(notices, 2);
+  EXPECT_EQ(r.failed_step, 1);
+  EXPECT_DOUBLE_EQ(r.failed_t, 0.0025);
+  EXPECT_NE(r.message.find("mesh quality collapsed"), std::string::npos) << r.message;
+  expect_same_state(a.state(), initial);
+  const Checkpoint saved = read_checkpoint(list_checkpoints(folder_).front());
+  EXPECT_EQ(saved.state.step, 0);
+  EXPECT_TRUE(saved.state.nodes == initial.nodes);
+}
+
+}  // namespace
+}  // namespace vesicle

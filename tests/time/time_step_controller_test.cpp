@@ -1,0 +1,116 @@
+// The step size controller on fields with a known time dependence: the error estimate is the
+// one of backward Euler, the step settles where the estimate meets the tolerance, rejections
+// and retries follow the settings.
+#include "time/time_step_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace vesicle {
+namespace {
+
+// phi(t) = a t^2 at one node (phi'' = 2a), no surface motion.
+SurfaceFields at(Real a, Real t) {
+  SurfaceFields f;
+  f.phi = VecX::Constant(1, a * t * t);
+  return f;
+}
+
+TimeStepSettings adaptive(Real tau, Real tolerance) {
+  TimeStepSettings s;
+  s.adaptive = true;
+  s.tau = tau;
+  s.tolerance = tolerance;
+  return s;
+}
+
+TEST(TimeStepController, FixedStepKeepsTauAndAcceptsEverything) {
+  TimeStepSettings s;
+  s.tau = 0.01;
+  TimeStepController c(s);
+  for (int n = 0; n < 3; ++n) {
+    const auto v = c.judge(at(1e6, n * 0.01), at(1e6, (n + 1) * 0.01), 0.01);
+    EXPECT_TRUE(v.accepted);
+    EXPECT_EQ(c.tau(), 0.01);
+  }
+  EXPECT_EQ(c.retry_tau(0.01), 0.005);
+}
+
+// For x = a t^2 the estimate tau/(tau+tau') |dx_n - r dx_{n-1}| is exactly a tau^2 (= the local
+// error tau^2 x''/2 of backward Euler) for equal steps.
+TEST(TimeStepController, EstimateIsTheBackwardEulerLocalError) {
+  const Real a = 3.0, tau = 0.01;
+  TimeStepController c(adaptive(tau, 1.0));
+  EXPECT_EQ(c.judge(at(a, 0), at(a, tau), tau).error, 0.0);  // first step: nothing to compare
+  const auto v = c.judge(at(a, tau), at(a, 2 * tau), tau);
+  EXPECT_NEAR(v.error, a * tau * tau, 1e-15);
+  // Unequal steps: tau_n = 2 tau_{n-1}: dx_n - r dx_{n-1} = a (tau_n^2 + tau_n tau_{n-1}).
+  const auto w = c.judge(at(a, 2 * tau), at(a, 4 * tau), 2 * tau);
+  EXPECT_NEAR(w.error, (2.0 / 3.0) * a * (4 * tau * tau + 2 * tau * tau), 1e-14);
+}
+
+TEST(TimeStepController, StepSettlesWhereTheEstimateMeetsTheTolerance) {
+  const Real a = 2.0, tolerance = 1e-4;
+  TimeStepSettings s = adaptive(1e-4, tolerance);
+  s.tau_max = 1.0;
+  TimeStepController c(s);
+  Real t = 0;
+  SurfaceFields before = at(a, t);
+  int rejected = 0;
+  for (int n = 0; n < 60; ++n) {
+    const Real tau = c.tau();
+    const SurfaceFields after = at(a, t + tau);
+    if (c.judge(before, after, tau).accepted) {
+      t += tau;
+      before = after;
+    } else {
+      ++rejected;
+    }
+  }
+  // a tau^2 = safety^2 tolerance at the fixed point.
+  EXPECT_NEAR(c.tau(), 0.9 * std::sqrt(tolerance / a), 1e-3 * c.tau());
+  EXPECT_EQ(rejected, 0);  // growth limited to 2x from below: never overshoots
+}
+
+TEST(TimeStepController, TooLargeStepIsRejectedAndShrunkAtMostByMaxShrink) {
+  TimeStepController c(adaptive(0.1, 1e-6));
+  c.judge(at(1, 0), at(1, 0.1), 0.1);
+  const auto v = c.judge(at(1, 0.1), at(1, 0.2), 0.1);
+  EXPECT_FALSE(v.accepted);
+  EXPECT_NEAR(c.tau(), 0.1 * 0.2, 1e-15);  // the proposal 0.9 sqrt(1e-6/1e-2) 0.1 is below
+}
+
+TEST(TimeStepController, BoundsHoldAndStepAtTauMinIsAccepted) {
+  TimeStepSettings s = adaptive(1e-3, 1e-12);
+  s.tau_min = 1e-3;
+  TimeStepController c(s);
+  c.judge(at(1, 0), at(1, 1e-3), 1e-3);
+  EXPECT_TRUE(c.judge(at(1, 1e-3), at(1, 2e-3), 1e-3).accepted);
+  EXPECT_EQ(c.tau(), 1e-3);
+  EXPECT_EQ(c.retry_tau(1e-3), 0.0);  // below tau_min: give up
+}
+
+TEST(TimeStepController, NodeMotionCountsLikePhi) {
+  TimeStepController c(adaptive(0.01, 1.0));
+  SurfaceFields f0, f1, f2;
+  f0.phi = f1.phi = f2.phi = VecX::Zero(2);
+  f0.Y = VecX::Zero(6);
+  f1.Y = VecX::Constant(6, 1e-3);  // X = b t^2 with b tau^2 = 1e-3 ...
+  f2.Y = VecX::Constant(6, 3e-3);
+  c.judge(f0, f1, 0.01);
+  EXPECT_NEAR(c.judge(f1, f2, 0.01).error, 1e-3, 1e-15);  // ... estimate b tau^2
+}
+
+TEST(TimeStepController, InconsistentSettingsAreRefused) {
+  TimeStepSettings s = adaptive(1e-3, 1e-3);
+  s.tau_max = 1e-4;
+  EXPECT_THROW(TimeStepController{s}, Error);
+  s = adaptive(1e-3, 0);
+  EXPECT_THROW(TimeStepController{s}, Error);
+}
+
+}  // namespace
+}  // namespace vesicle
