@@ -204,3 +204,37 @@ set_tests_properties(cli_run_short PROPERTIES FIXTURES_SETUP cli_run_short_done)
 vesicle_cli_test(cli_run_bad_key EXIT 1 ONE_LINE_STDERR
   STDERR "--set epss=0.1: unknown key 'epss' \\(did you mean 'eps'\\?\\)"
   ARGS run --output run_bad --set epss=0.1)
+
+# ---- checkpoint and restart (docs/checkpoints.md) ----
+# A run of 8 steps, and a run of 4 steps restarted to 8, give identical diagnostics (but the
+# wall times) and byte-identical snapshots.
+set(restart_settings --quiet --overwrite --set level=2 --set checkpoint_interval=2
+    --set output_interval=2)
+vesicle_cli_test(cli_restart_reference ARGS run --output restart_full ${restart_settings}
+  --set max_steps=8 FIXTURES_SETUP cli_restart_full)
+vesicle_cli_test(cli_restart_first_half ARGS run --output restart_half ${restart_settings}
+  --set max_steps=4 FIXTURES_SETUP cli_restart_half)
+vesicle_cli_test(cli_restart_refuses_physics_key EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --set eps=0\\.1: 'eps' cannot change on restart"
+  ARGS run --restart restart_half --set eps=0.1 FIXTURES_REQUIRED cli_restart_half)
+vesicle_cli_test(cli_restart_second_half ARGS run --restart restart_half --set max_steps=8
+  STDOUT "restarting from restart_half/checkpoints/checkpoint_000004\\.vckp"
+         "continuing at step 4" "stopped: max_steps at t = 0\\.008 after 8 steps"
+  FIXTURES_REQUIRED cli_restart_half FIXTURES_SETUP cli_restart_continued)
+set_tests_properties(cli_restart_refuses_physics_key PROPERTIES DEPENDS cli_restart_first_half)
+set_tests_properties(cli_restart_second_half PROPERTIES DEPENDS cli_restart_refuses_physics_key)
+vesicle_cli_python_check(cli_restart_is_bitwise cli_restart_full
+  ${CMAKE_CURRENT_SOURCE_DIR}/compare_runs.py restart_full restart_half)
+set_tests_properties(cli_restart_is_bitwise PROPERTIES
+                     FIXTURES_REQUIRED "cli_restart_full;cli_restart_continued")
+vesicle_cli_test(cli_restart_without_checkpoint EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: cannot restart: '[^']*' holds no checkpoints/checkpoint_\\*\\.vckp"
+  ARGS run --restart ${cli_data})
+vesicle_cli_test(cli_restart_with_config_file EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --restart continues the run in its folder with its own configuration"
+  ARGS run ${PROJECT_SOURCE_DIR}/examples/paper/phi0_Re3_k0.02.toml --restart ${cli_data})
+# SIGKILL during steps and output; restart from the last checkpoint; damaged checkpoints.
+add_test(NAME cli_kill_and_restart
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_restart.py
+                 $<TARGET_FILE:vesicle> ${cli_work_dir})
+set_tests_properties(cli_kill_and_restart PROPERTIES LABELS quick)
