@@ -66,7 +66,7 @@ constexpr const char* supported_triangles =
 
 class GmshParser {
  public:
-  explicit GmshParser(const std::string& path) : in_(path) {}
+  explicit GmshParser(LineReader& in) : in_(in) {}
 
   SurfaceMeshData parse() {
     bool have_format = false, have_nodes = false, have_elements = false;
@@ -214,8 +214,7 @@ class GmshParser {
                     in_.location() << ": expected entityDim in 0..3, parametric 0 or 1 and "
                                       "numNodesInBlock >= 0 in the header of "
                                    << block << ", got '" << in_.line() << "'");
-      std::vector<long long> tags;
-      tags.reserve(n);
+      std::vector<long long> tags;  // not reserved: n comes from the file unchecked
       for (long long i = 0; i < n; ++i) {
         data_line("the tag of node " + std::to_string(i + 1) + " of " + block);
         in_.expect_tokens(1, "node tag");
@@ -288,7 +287,7 @@ class GmshParser {
       const long long tag = in_.integer(0, "the tag of " + name);
       const long long type = in_.integer(1, "the type of element " + std::to_string(tag));
       const long long n_tags = in_.integer(2, "the tag count of element " + std::to_string(tag));
-      VESICLE_CHECK(n_tags >= 0 && std::size_t(3 + n_tags) <= in_.size(),
+      VESICLE_CHECK(n_tags >= 0 && n_tags <= static_cast<long long>(in_.size()) - 3,
                     in_.location()
                         << ": element " << tag << " announces " << n_tags
                         << " tags but the line has only " << in_.size() - 3 << " more numbers");
@@ -423,7 +422,7 @@ class GmshParser {
     return data;
   }
 
-  LineReader in_;
+  LineReader& in_;
   bool version4_ = false;
   std::vector<Node> nodes_;
   std::vector<long long> node_tags_;
@@ -433,6 +432,14 @@ class GmshParser {
 
 }  // namespace
 
-SurfaceMeshData read_gmsh(const std::string& path) { return GmshParser(path).parse(); }
+SurfaceMeshData read_gmsh(const std::string& path) {
+  LineReader in(path);
+  return GmshParser(in).parse();
+}
+
+SurfaceMeshData read_gmsh(std::istream& stream, const std::string& source) {
+  LineReader in(stream, source);
+  return GmshParser(in).parse();
+}
 
 }  // namespace vesicle

@@ -1,4 +1,5 @@
 #pragma once
+#include <istream>
 #include <string>
 
 #include "mesh/triangle_mesh.hpp"
@@ -23,5 +24,8 @@ namespace vesicle {
 /// Runs check_closed_surface and check_surface_geometry. Every error is one line naming the
 /// file, the line where applicable, and what was expected.
 SurfaceMeshData read_gmsh(const std::string& path);
+/// The same for a mesh held in `stream` (e.g. a std::istringstream); `source` names it in
+/// messages where a path would be.
+SurfaceMeshData read_gmsh(std::istream& stream, const std::string& source);
 
 }  // namespace vesicle

@@ -6,25 +6,30 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "common/error.hpp"
 
 namespace vesicle {
 
-LineReader::LineReader(const std::string& path, char comment) : path_(path), comment_(comment) {
+LineReader::LineReader(const std::string& path, char comment)
+    : path_(path), comment_(comment), stream_(&file_) {
   std::error_code ec;
   VESICLE_CHECK(!std::filesystem::is_directory(path, ec),
                 "cannot open mesh file '" << path << "': Is a directory");
   errno = 0;
-  stream_.open(path);
-  VESICLE_CHECK(stream_.is_open(),
+  file_.open(path);
+  VESICLE_CHECK(file_.is_open(),
                 "cannot open mesh file '"
                     << path << "': " << (errno != 0 ? std::strerror(errno) : "unknown error"));
 }
 
+LineReader::LineReader(std::istream& stream, std::string source, char comment)
+    : path_(std::move(source)), comment_(comment), stream_(&stream) {}
+
 bool LineReader::next() {
   std::string raw;
-  while (std::getline(stream_, raw)) {
+  while (std::getline(*stream_, raw)) {
     ++line_number_;
     if (comment_ != '\0') {
       const auto hash = raw.find(comment_);

@@ -2,6 +2,7 @@
 // Line-by-line reading of a text mesh file, with "file:line: ..." errors (STYLE.md 5: every
 // error names the input). Shared by the mesh readers in this folder.
 #include <fstream>
+#include <istream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,7 +22,13 @@ class LineReader {
   /// Opens `path`; throws "cannot open mesh file '<path>': <reason>" (e.g. "No such file or
   /// directory"). `comment` = '\0' means the format has no comments.
   explicit LineReader(const std::string& path, char comment = '\0');
+  /// Reads `stream` (not owned; it must outlive the reader); `source` names it in messages
+  /// as a path would (e.g. "<string>" for text held in memory).
+  LineReader(std::istream& stream, std::string source, char comment = '\0');
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
 
+  /// The path, or the `source` name of a stream.
   const std::string& path() const { return path_; }
 
   /// Advances to the next non-blank line; returns false at end of file.
@@ -58,7 +65,8 @@ class LineReader {
  private:
   std::string path_;
   char comment_;
-  std::ifstream stream_;
+  std::ifstream file_;     // opened by the path constructor only
+  std::istream* stream_;   // file_ or the caller's stream
   int line_number_ = 0;
   std::string line_;
   std::vector<std::string_view> tokens_;

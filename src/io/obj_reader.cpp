@@ -9,8 +9,10 @@
 
 namespace vesicle {
 
-SurfaceMeshData read_obj(const std::string& path) {
-  LineReader in(path, '#');
+namespace {
+
+SurfaceMeshData parse_obj(LineReader& in) {
+  const std::string& path = in.path();
   std::vector<Vec3> vertices;
   struct Face {
     std::array<long long, 3> corner;   // 0-based; forward references are checked at the end
@@ -87,11 +89,21 @@ SurfaceMeshData read_obj(const std::string& path) {
     }
     triangles.push_back(tri);
   }
-  Points points(vertices.size(), 3);
-  for (std::size_t v = 0; v < vertices.size(); ++v) points.row(v) = vertices[v].transpose();
   return build_linear_surface(
       path, " (vertices and triangles numbered from 0 in file order; OBJ indices are 1-based)",
-      points, std::move(triangles));
+      vertices, std::move(triangles));
+}
+
+}  // namespace
+
+SurfaceMeshData read_obj(const std::string& path) {
+  LineReader in(path, '#');
+  return parse_obj(in);
+}
+
+SurfaceMeshData read_obj(std::istream& stream, const std::string& source) {
+  LineReader in(stream, source, '#');
+  return parse_obj(in);
 }
 
 }  // namespace vesicle

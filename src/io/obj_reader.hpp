@@ -1,4 +1,5 @@
 #pragma once
+#include <istream>
 #include <string>
 
 #include "mesh/triangle_mesh.hpp"
@@ -16,5 +17,8 @@ namespace vesicle {
 /// \note Messages from those checks number vertices and triangles from 0 in file order (they say
 /// so); line-level messages quote the file's own 1-based indices.
 SurfaceMeshData read_obj(const std::string& path);
+/// The same for a mesh held in `stream` (e.g. a std::istringstream); `source` names it in
+/// messages where a path would be.
+SurfaceMeshData read_obj(std::istream& stream, const std::string& source);
 
 }  // namespace vesicle

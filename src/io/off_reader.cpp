@@ -1,6 +1,7 @@
 #include "io/off_reader.hpp"
 
 #include <string>
+#include <vector>
 
 #include "common/error.hpp"
 #include "io/line_reader.hpp"
@@ -8,8 +9,9 @@
 
 namespace vesicle {
 
-SurfaceMeshData read_off(const std::string& path) {
-  LineReader in(path, '#');
+namespace {
+
+SurfaceMeshData parse_off(LineReader& in) {
   in.expect_line("the OFF header");
   const std::string_view header = in.token(0);
   VESICLE_CHECK(header == "OFF", in.location()
@@ -34,18 +36,20 @@ SurfaceMeshData read_off(const std::string& path) {
   VESICLE_CHECK(n_faces > 0 && n_faces < (1LL << 30),
                 in.location() << ": expected a positive number of faces, got " << n_faces);
 
-  Points vertices(n_vertices, 3);
+  // Grown as lines are read, not sized from the header: a header may claim 10^9 vertices.
+  std::vector<Vec3> vertices;
   for (long long v = 0; v < n_vertices; ++v) {
     const std::string name = "vertex " + std::to_string(v);
     in.expect_line(name + " of " + std::to_string(n_vertices) +
                    " (file has fewer vertices than its header says)");
     in.expect_tokens(3, "coordinates 'x y z' for " + name);
+    Vec3 x;
     for (int k = 0; k < 3; ++k) {
-      vertices(v, k) = in.coordinate(k, std::string(1, "xyz"[k]) + " coordinate of " + name);
+      x[k] = in.coordinate(k, std::string(1, "xyz"[k]) + " coordinate of " + name);
     }
+    vertices.push_back(x);
   }
   std::vector<TriangleMesh::Triangle> triangles;
-  triangles.reserve(n_faces);
   for (long long f = 0; f < n_faces; ++f) {
     const std::string name = "face " + std::to_string(f);
     in.expect_line(name + " of " + std::to_string(n_faces) +
@@ -71,7 +75,19 @@ SurfaceMeshData read_off(const std::string& path) {
   }
   VESICLE_CHECK(!in.next(), in.location() << ": expected end of file after " << n_faces
                                           << " faces, got '" << in.line() << "'");
-  return build_linear_surface(path, "", vertices, std::move(triangles));
+  return build_linear_surface(in.path(), "", vertices, std::move(triangles));
+}
+
+}  // namespace
+
+SurfaceMeshData read_off(const std::string& path) {
+  LineReader in(path, '#');
+  return parse_off(in);
+}
+
+SurfaceMeshData read_off(std::istream& stream, const std::string& source) {
+  LineReader in(stream, source, '#');
+  return parse_off(in);
 }
 
 }  // namespace vesicle

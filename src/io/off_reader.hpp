@@ -1,4 +1,5 @@
 #pragma once
+#include <istream>
 #include <string>
 
 #include "mesh/triangle_mesh.hpp"
@@ -16,5 +17,8 @@ namespace vesicle {
 /// Errors name the file and, where applicable, the line; vertices and triangles are numbered
 /// from 0 in file order, as in the file.
 SurfaceMeshData read_off(const std::string& path);
+/// The same for a mesh held in `stream` (e.g. a std::istringstream); `source` names it in
+/// messages where a path would be.
+SurfaceMeshData read_off(std::istream& stream, const std::string& source);
 
 }  // namespace vesicle

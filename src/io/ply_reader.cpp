@@ -83,10 +83,8 @@ int find_property(const Element& element, std::initializer_list<std::string_view
   return -1;
 }
 
-}  // namespace
-
-SurfaceMeshData read_ply(const std::string& path) {
-  LineReader in(path);
+SurfaceMeshData parse_ply(LineReader& in) {
+  const std::string& path = in.path();
   const std::vector<Element> elements = read_header(in);
 
   // Face indices are checked against the declared vertex count (elements may come in any order).
@@ -94,7 +92,8 @@ SurfaceMeshData read_ply(const std::string& path) {
   for (const Element& element : elements) {
     if (element.name == "vertex") n_vertices = element.count;
   }
-  Points vertices;
+  // Grown as lines are read, not sized from the header: a header may claim 10^9 vertices.
+  std::vector<Vec3> vertices;
   std::vector<TriangleMesh::Triangle> triangles;
   bool have_vertices = false;
   bool have_faces = false;
@@ -111,14 +110,13 @@ SurfaceMeshData read_ply(const std::string& path) {
                       path << ": element 'vertex' has no scalar property '"
                            << "xyz"[k] << "'");
       }
-      vertices.resize(element.count, 3);
+      vertices.clear();  // a later 'element vertex' replaces an earlier one
     }
     if (is_face) {
       have_faces = true;
       indices = find_property(element, {"vertex_indices", "vertex_index"});
       VESICLE_CHECK(indices >= 0 && element.properties[indices].is_list,
                     path << ": element 'face' has no list property 'vertex_indices'");
-      triangles.reserve(element.count);
     }
     for (long long i = 0; i < element.count; ++i) {
       const std::string name = element.name + " " + std::to_string(i);
@@ -127,13 +125,14 @@ SurfaceMeshData read_ply(const std::string& path) {
       // Walk the properties in declaration order over the tokens of the line.
       std::size_t token = 0;
       TriangleMesh::Triangle tri{};
+      Vec3 x;
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const Property& property = element.properties[p];
         const std::string what = "property '" + property.name + "' of " + name;
         if (!property.is_list) {
           if (is_vertex && (int(p) == xyz[0] || int(p) == xyz[1] || int(p) == xyz[2])) {
             const int k = int(p) == xyz[0] ? 0 : (int(p) == xyz[1] ? 1 : 2);
-            vertices(i, k) = in.coordinate(token, what);
+            x[k] = in.coordinate(token, what);
           } else {
             in.real(token, what);
           }
@@ -159,6 +158,7 @@ SurfaceMeshData read_ply(const std::string& path) {
       }
       VESICLE_CHECK(token == in.size(), in.location() << ": expected " << token << " numbers for "
                                                       << name << ", got " << in.size());
+      if (is_vertex) vertices.push_back(x);
       if (is_face) {
         VESICLE_CHECK(tri[0] != tri[1] && tri[1] != tri[2] && tri[2] != tri[0],
                       in.location() << ": degenerate " << name << ": repeated vertex (" << tri[0]
@@ -173,6 +173,18 @@ SurfaceMeshData read_ply(const std::string& path) {
                                 << ": expected end of file after the declared elements, got '"
                                 << in.line() << "'");
   return build_linear_surface(path, "", vertices, std::move(triangles));
+}
+
+}  // namespace
+
+SurfaceMeshData read_ply(const std::string& path) {
+  LineReader in(path);
+  return parse_ply(in);
+}
+
+SurfaceMeshData read_ply(std::istream& stream, const std::string& source) {
+  LineReader in(stream, source);
+  return parse_ply(in);
 }
 
 }  // namespace vesicle

@@ -1,4 +1,5 @@
 #pragma once
+#include <istream>
 #include <string>
 
 #include "mesh/triangle_mesh.hpp"
@@ -14,5 +15,8 @@ namespace vesicle {
 /// and check_surface_geometry; every vertex must belong to a triangle. Vertices and triangles
 /// are numbered from 0 in file order, as in the file.
 SurfaceMeshData read_ply(const std::string& path);
+/// The same for a mesh held in `stream` (e.g. a std::istringstream); `source` names it in
+/// messages where a path would be.
+SurfaceMeshData read_ply(std::istream& stream, const std::string& source);
 
 }  // namespace vesicle

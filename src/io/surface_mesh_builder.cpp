@@ -30,18 +30,19 @@ void check_surface_geometry_noted(const TriangleMesh& mesh, const Points& nodes,
 }
 
 SurfaceMeshData build_linear_surface(const std::string& source, const std::string& numbering_note,
-                                     const Points& vertices,
+                                     const std::vector<Vec3>& vertices,
                                      std::vector<TriangleMesh::Triangle> triangles) {
   SurfaceMeshData data{
-      build_closed_surface_mesh(source, numbering_note, static_cast<Index>(vertices.rows()),
+      build_closed_surface_mesh(source, numbering_note, static_cast<Index>(vertices.size()),
                                 std::move(triangles)),
       Points()};
   const TriangleMesh& mesh = data.mesh;
   data.nodes.resize(mesh.n_p2_nodes(), 3);
-  data.nodes.topRows(mesh.n_vertices()) = vertices;
+  for (Index v = 0; v < mesh.n_vertices(); ++v) data.nodes.row(v) = vertices[v].transpose();
   for (Index e = 0; e < mesh.n_edges(); ++e) {
     const auto& edge = mesh.edge(e);
-    data.nodes.row(mesh.n_vertices() + e) = 0.5 * (vertices.row(edge[0]) + vertices.row(edge[1]));
+    data.nodes.row(mesh.n_vertices() + e) =
+        0.5 * (vertices[edge[0]] + vertices[edge[1]]).transpose();
   }
   check_surface_geometry_noted(mesh, data.nodes, source, numbering_note);
   return data;

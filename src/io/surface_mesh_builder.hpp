@@ -21,9 +21,9 @@ void check_surface_geometry_noted(const TriangleMesh& mesh, const Points& nodes,
                                   const std::string& source, const std::string& numbering_note);
 
 /// Linear (vertex-only) file formats: the P2 edge nodes are placed at the edge midpoints.
-/// `vertices` is n_vertices x 3. Runs both load checks (closed surface, then geometry).
+/// `vertices` are in file order. Runs both load checks (closed surface, then geometry).
 SurfaceMeshData build_linear_surface(const std::string& source, const std::string& numbering_note,
-                                     const Points& vertices,
+                                     const std::vector<Vec3>& vertices,
                                      std::vector<TriangleMesh::Triangle> triangles);
 
 }  // namespace vesicle

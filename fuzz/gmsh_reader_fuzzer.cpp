@@ -1,0 +1,21 @@
+// libFuzzer target for read_gmsh (src/io/gmsh_reader.hpp) on arbitrary bytes; the format version
+// (2.2 or 4.1, or a rejected binary or 4.0 header) is part of the input. Rejecting bad input with
+// vesicle::Error is the expected outcome; any other exception, a sanitizer report, a crash, a
+// hang or a huge allocation is a bug in the reader.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "common/error.hpp"
+#include "fuzz_checks.hpp"
+#include "io/gmsh_reader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::istringstream stream(std::string(reinterpret_cast<const char*>(data), size));
+  try {
+    vesicle::fuzz::check_loaded_mesh(vesicle::read_gmsh(stream, "fuzz.msh"));
+  } catch (const vesicle::Error&) {
+  }
+  return 0;
+}
