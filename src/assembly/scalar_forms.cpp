@@ -2,63 +2,79 @@
 
 namespace vesicle {
 
-Eigen::VectorXd shape_values(const SurfaceGeometry& geometry, LagrangeOrder order, Index q) {
-  if (order == LagrangeOrder::P2) return geometry.tables().p2_values[q];
-  return geometry.tables().p1_values[q];
+namespace {
+
+// Shape function values (N) and reference gradients (N x 2) of one order at every point of the
+// rule, from the reference tables.
+template <int N>
+struct ShapeTables {
+  const std::vector<Eigen::Matrix<double, N, 1>>& values;
+  const std::vector<Eigen::Matrix<double, N, 2>>& gradients;
+};
+
+ShapeTables<6> p2_tables(const SurfaceGeometry& geometry) {
+  return {geometry.tables().p2_values, geometry.tables().p2_gradients};
+}
+ShapeTables<3> p1_tables(const SurfaceGeometry& geometry) {
+  return {geometry.tables().p1_values, geometry.tables().p1_gradients};
 }
 
-Eigen::MatrixXd shape_gradients(const SurfaceGeometry& geometry, LagrangeOrder order, Index t,
-                                Index q) {
-  const QuadraturePointGeometry& g = geometry.at(t, q);
-  if (order == LagrangeOrder::P2) return g.grad_p2;
-  return g.grad_p1;
+template <int N>
+VecX load(const SurfaceGeometry& geometry, const ElementColoring& coloring,
+          const ScalarSpace& space, const PointFunction& f, const ShapeTables<N>& shapes) {
+  VecX b = VecX::Zero(space.n_dofs());
+  for_each_element(coloring, [&](Index t) {
+    const ElementNodes X = geometry.element_nodes(t);
+    Eigen::Matrix<double, N, 1> local = Eigen::Matrix<double, N, 1>::Zero();
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const SurfacePoint g = geometry.surface_point(X, q);
+      local += (f(g) * g.JxW) * shapes.values[q];
+    }
+    const auto dofs = space.element_dofs(t);
+    for (int i = 0; i < N; ++i) b[dofs[i]] += local[i];
+  });
+  return b;
 }
 
-Eigen::MatrixXd element_mass(const SurfaceGeometry& geometry, Index t, LagrangeOrder row,
-                             LagrangeOrder col) {
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n_shape_functions(row), n_shape_functions(col));
-  for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-    m.noalias() += geometry.at(t, q).JxW * shape_values(geometry, row, q) *
-                   shape_values(geometry, col, q).transpose();
-  }
-  return m;
+template <int N>
+void mass_stiffness(SystemMatrix& matrix, const SurfaceGeometry& geometry,
+                    const ElementColoring& coloring, Index field, Real c_mass, Real c_stiffness,
+                    const ShapeTables<N>& shapes) {
+  for_each_element(coloring, [&](Index t) {
+    const ElementNodes X = geometry.element_nodes(t);
+    Eigen::Matrix<double, N, N> local = Eigen::Matrix<double, N, N>::Zero();
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const SurfacePoint g = geometry.surface_point(X, q);
+      const auto& N_q = shapes.values[q];
+      const auto& D_q = shapes.gradients[q];
+      // (grad_S phi_b, grad_S phi_a) = dphi_a^T g^{-1} dphi_b, as J^T J = g (MODEL.md 1): the
+      // 3D surface gradients are never formed.
+      const Eigen::Matrix<double, N, 2> DG = (c_stiffness * g.JxW) * (D_q * g.g_inv);
+      local.noalias() += DG * D_q.transpose();
+      local.noalias() += (c_mass * g.JxW) * N_q * N_q.transpose();
+    }
+    matrix.add(t, field, 0, field, 0, local);
+  });
 }
 
-Eigen::MatrixXd element_stiffness(const SurfaceGeometry& geometry, Index t,
-                                  LagrangeOrder order) {
-  const int n = n_shape_functions(order);
-  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
-  for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-    const Eigen::MatrixXd G = shape_gradients(geometry, order, t, q);
-    k.noalias() += geometry.at(t, q).JxW * G.transpose() * G;
-  }
-  return k;
-}
+}  // namespace
 
 VecX assemble_load(const SurfaceGeometry& geometry, const ElementColoring& coloring,
                    const ScalarSpace& space, const PointFunction& f) {
-  VecX b = VecX::Zero(space.n_dofs());
-  for_each_element(coloring, [&](Index t) {
-    const auto dofs = space.element_dofs(t);
-    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const QuadraturePointGeometry& g = geometry.at(t, q);
-      const Eigen::VectorXd N = shape_values(geometry, space.order(), q);
-      const Real fq = f(g) * g.JxW;
-      for (int i = 0; i < space.dofs_per_element(); ++i) b[dofs[i]] += fq * N[i];
-    }
-  });
-  return b;
+  if (space.order() == LagrangeOrder::P2) {
+    return load(geometry, coloring, space, f, p2_tables(geometry));
+  }
+  return load(geometry, coloring, space, f, p1_tables(geometry));
 }
 
 void add_mass_stiffness(SystemMatrix& matrix, const SurfaceGeometry& geometry,
                         const ElementColoring& coloring, Index field, Real c_mass,
                         Real c_stiffness) {
-  const LagrangeOrder order = matrix.layout().field(field).space->order();
-  for_each_element(coloring, [&](Index t) {
-    const Eigen::MatrixXd local = c_mass * element_mass(geometry, t, order, order) +
-                                  c_stiffness * element_stiffness(geometry, t, order);
-    matrix.add(t, field, 0, field, 0, local);
-  });
+  if (matrix.layout().field(field).space->order() == LagrangeOrder::P2) {
+    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p2_tables(geometry));
+  } else {
+    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p1_tables(geometry));
+  }
 }
 
 }  // namespace vesicle

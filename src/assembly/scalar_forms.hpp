@@ -1,6 +1,8 @@
 #pragma once
-// Element matrices and vectors of the basic scalar surface forms on the curved P2 surface, and
-// their global assembly into a fixed-pattern SystemMatrix.
+// The basic scalar surface forms on the curved P2 surface (mass, Laplace-Beltrami, loads),
+// assembled into a fixed-pattern SystemMatrix. Element loops compute the first-order geometry
+// per element (SurfaceGeometry::surface_point) and use the shape function tables of the
+// reference element, so they work with either GeometryCache mode.
 #include <functional>
 
 #include "assembly/element_coloring.hpp"
@@ -9,21 +11,8 @@
 
 namespace vesicle {
 
-/// Shape function values of one order at quadrature point q (size 3 or 6).
-Eigen::VectorXd shape_values(const SurfaceGeometry& geometry, LagrangeOrder order, Index q);
-/// Surface gradients of the shape functions of one order at quadrature point q of element t
-/// (3 x 3 or 3 x 6, column a = grad_S phi_a).
-Eigen::MatrixXd shape_gradients(const SurfaceGeometry& geometry, LagrangeOrder order, Index t,
-                                Index q);
-
-/// Element mass matrix (phi_j, psi_i) on element t: rows `row` shape functions, columns `col`.
-Eigen::MatrixXd element_mass(const SurfaceGeometry& geometry, Index t, LagrangeOrder row,
-                             LagrangeOrder col);
-/// Element Laplace-Beltrami stiffness matrix (grad_S phi_j, grad_S phi_i) for one order.
-Eigen::MatrixXd element_stiffness(const SurfaceGeometry& geometry, Index t, LagrangeOrder order);
-
 /// Scalar function of the geometry at a quadrature point (position, normal, ...).
-using PointFunction = std::function<Real(const QuadraturePointGeometry&)>;
+using PointFunction = std::function<Real(const SurfacePoint&)>;
 
 /// Load vector (f, phi_i) over the whole surface for a scalar space.
 VecX assemble_load(const SurfaceGeometry& geometry, const ElementColoring& coloring,

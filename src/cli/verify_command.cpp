@@ -17,8 +17,14 @@ struct VerifyOptions {
   int last_level = 5;
   int level = -1;  // a single level (e.g. the level-6 reference problem); overrides the range
   bool json = false;
+  std::string surface = "both";
   LaplaceBeltramiOptions problem;
 };
+
+nlohmann::json phases_json(const LaplaceBeltramiPhases& p) {
+  return {{"mesh", p.mesh},         {"geometry", p.geometry}, {"assembly", p.assembly},
+          {"solve", p.solve},       {"error", p.error},       {"total", p.total}};
+}
 
 nlohmann::json to_json(const std::vector<LaplaceBeltramiResult>& results) {
   nlohmann::json list = nlohmann::json::array();
@@ -37,11 +43,8 @@ nlohmann::json to_json(const std::vector<LaplaceBeltramiResult>& results) {
                             {"h1_error", r.h1_error},
                             {"l2_order", nullptr},
                             {"h1_order", nullptr},
-                            {"seconds",
-                             {{"mesh", r.mesh_seconds},
-                              {"assembly", r.assembly_seconds},
-                              {"solve", r.solve_seconds},
-                              {"error", r.error_seconds}}}};
+                            {"seconds", phases_json(r.seconds)},
+                            {"cpu_seconds", phases_json(r.cpu_seconds)}};
     if (i > 0) {
       entry["l2_order"] = observed_orders({h[i - 1], h[i]}, {l2[i - 1], l2[i]})[0];
       entry["h1_order"] = observed_orders({h[i - 1], h[i]}, {h1[i - 1], h1[i]})[0];
@@ -53,17 +56,24 @@ nlohmann::json to_json(const std::vector<LaplaceBeltramiResult>& results) {
 
 void print_table(const std::string& surface, const nlohmann::json& rows) {
   fmt::print("Laplace-Beltrami -Lap_S f + f = g on the {}, P2 on the P2 surface\n", surface);
-  fmt::print("{:>5} {:>10} {:>9} {:>11} {:>7} {:>11} {:>7} {:>9} {:>9}\n", "level", "h", "dofs",
-             "L2 error", "order", "H1 error", "order", "assemb s", "solve s");
+  fmt::print("wall seconds per phase; cpu s: process CPU seconds of the whole solve\n");
+  fmt::print(
+      "{:>5} {:>10} {:>9} {:>11} {:>7} {:>11} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}\n",
+      "level", "h", "dofs", "L2 error", "order", "H1 error", "order", "mesh s", "geom s",
+      "assemb s", "solve s", "error s", "total s", "cpu s");
   for (const auto& r : rows) {
     auto order = [](const nlohmann::json& o) {
       return o.is_null() ? std::string("-") : fmt::format("{:.2f}", o.get<double>());
     };
-    fmt::print("{:>5} {:>10.4e} {:>9} {:>11.4e} {:>7} {:>11.4e} {:>7} {:>9.3f} {:>9.3f}\n",
-               r["level"].get<int>(), r["h"].get<double>(), r["dofs"].get<Index>(),
-               r["l2_error"].get<double>(), order(r["l2_order"]), r["h1_error"].get<double>(),
-               order(r["h1_order"]), r["seconds"]["assembly"].get<double>(),
-               r["seconds"]["solve"].get<double>());
+    const auto& s = r["seconds"];
+    fmt::print(
+        "{:>5} {:>10.4e} {:>9} {:>11.4e} {:>7} {:>11.4e} {:>7} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} "
+        "{:>8.3f} {:>8.3f} {:>8.3f}\n",
+        r["level"].get<int>(), r["h"].get<double>(), r["dofs"].get<Index>(),
+        r["l2_error"].get<double>(), order(r["l2_order"]), r["h1_error"].get<double>(),
+        order(r["h1_order"]), s["mesh"].get<double>(), s["geometry"].get<double>(),
+        s["assembly"].get<double>(), s["solve"].get<double>(), s["error"].get<double>(),
+        s["total"].get<double>(), r["cpu_seconds"]["total"].get<double>());
   }
   fmt::print("\n");
 }
@@ -73,6 +83,7 @@ void run(const VerifyOptions& options) {
   const int last = options.level >= 0 ? options.level : options.last_level;
   nlohmann::json out;
   for (auto surface : {LaplaceBeltramiSurface::sphere, LaplaceBeltramiSurface::ellipsoid}) {
+    if (options.surface != "both" && options.surface != to_string(surface)) continue;
     out[to_string(surface)] = to_json(laplace_beltrami_study(surface, first, last, options.problem));
     if (!options.json) print_table(to_string(surface), out[to_string(surface)]);
   }
@@ -99,7 +110,10 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--quadrature-degree", options->problem.quadrature_degree,
                   "exactness degree of the triangle quadrature rule")
       ->capture_default_str();
-  cmd->add_option("--solver", options->problem.solver, "linear solver: umfpack or sparselu")
+  cmd->add_option("--solver", options->problem.solver, "linear solver (make_linear_solver name): cholmod, umfpack, mumps, sparselu")
+      ->capture_default_str();
+  cmd->add_option("--surface", options->surface, "sphere, ellipsoid or both")
+      ->check(CLI::IsMember({"sphere", "ellipsoid", "both"}))
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "print one JSON object keyed by surface");
   cmd->callback([options] {

@@ -8,22 +8,11 @@ namespace vesicle {
 
 namespace {
 
-using ElementNodes = Eigen::Matrix<double, 3, 6>;  // column a = position of local node a
-
-ElementNodes element_nodes(const TriangleMesh& mesh, const Points& nodes, Index t) {
-  ElementNodes X;
-  const auto dofs = mesh.p2_nodes(t);
-  for (int a = 0; a < 6; ++a) X.col(a) = nodes.row(dofs[a]).transpose();
-  return X;
-}
-
-// Everything of MODEL.md 1 at one point, from the P2 map's values, first and second derivatives.
-// Returns false if the element is degenerate there (zero area element).
-bool compute_point(const ElementNodes& X, const Eigen::Matrix<double, 6, 1>& values,
-                   const Eigen::Matrix<double, 6, 2>& p2_grad,
-                   const Eigen::Matrix<double, 3, 2>& p1_grad,
-                   const Eigen::Matrix<double, 6, 3>& hessians, Real weight,
-                   QuadraturePointGeometry& g) {
+// The first-order part of MODEL.md 1 at one point, from the P2 map's values and first
+// derivatives. Returns false if the element is degenerate there (zero area element).
+bool compute_first_order(const ElementNodes& X, const Eigen::Matrix<double, 6, 1>& values,
+                         const Eigen::Matrix<double, 6, 2>& p2_grad, Real weight,
+                         SurfacePoint& g) {
   g.x = X * values;
   g.J = X * p2_grad;
   const Mat2 metric = g.J.transpose() * g.J;
@@ -35,7 +24,15 @@ bool compute_point(const ElementNodes& X, const Eigen::Matrix<double, 6, 1>& val
   g.JxW = norm * weight;
   g.nu = cross / norm;
   g.g_inv = metric.inverse();
-  // Second derivatives d_i d_j X (constant per element for P2).
+  return true;
+}
+
+// The rest of MODEL.md 1 on top of the first order: curvature from the (per element constant)
+// second derivatives of the P2 map, and the shape function surface gradients.
+void compute_second_order(const ElementNodes& X, const Eigen::Matrix<double, 6, 2>& p2_grad,
+                          const Eigen::Matrix<double, 3, 2>& p1_grad,
+                          const Eigen::Matrix<double, 6, 3>& hessians,
+                          QuadraturePointGeometry& g) {
   const Vec3 d11 = X * hessians.col(0);
   const Vec3 d12 = X * hessians.col(1);
   const Vec3 d22 = X * hessians.col(2);
@@ -44,16 +41,18 @@ bool compute_point(const ElementNodes& X, const Eigen::Matrix<double, 6, 1>& val
   g.B = Jg * g.II * Jg.transpose();
   g.H = g.B.trace();
   g.K = 0.5 * (g.H * g.H - g.B.squaredNorm());
-  g.grad_p2 = Jg * p2_grad.transpose();
-  g.grad_p1 = Jg * p1_grad.transpose();
-  return true;
+  g.grad_p2 = surface_gradients<6>(g, p2_grad.transpose());
+  g.grad_p1 = surface_gradients<3>(g, p1_grad.transpose());
 }
 
 }  // namespace
 
 SurfaceGeometry::SurfaceGeometry(const TriangleMesh& mesh, Points nodes,
-                                 const QuadratureRule& rule)
-    : mesh_(&mesh), nodes_(std::move(nodes)), tables_(std::make_shared<ReferenceTables>(rule)) {
+                                 const QuadratureRule& rule, GeometryCache cache)
+    : mesh_(&mesh),
+      cache_mode_(cache),
+      nodes_(std::move(nodes)),
+      tables_(std::make_shared<ReferenceTables>(rule)) {
   VESICLE_CHECK(nodes_.rows() == mesh.n_p2_nodes(),
                 "surface geometry needs " << mesh.n_p2_nodes() << " P2 node positions, got "
                                           << nodes_.rows());
@@ -76,21 +75,42 @@ void SurfaceGeometry::move_nodes(const Points& Y) {
   update();
 }
 
+ElementNodes SurfaceGeometry::element_nodes(Index t) const {
+  ElementNodes X;
+  const auto dofs = mesh_->p2_nodes(t);
+  for (int a = 0; a < 6; ++a) X.col(a) = nodes_.row(dofs[a]).transpose();
+  return X;
+}
+
+SurfacePoint SurfaceGeometry::surface_point(const ElementNodes& X, Index q) const {
+  const ReferenceTables& ref = *tables_;
+  SurfacePoint g;
+  // The constructor and set_nodes() have checked every element at every point.
+  [[maybe_unused]] const bool ok =
+      compute_first_order(X, ref.p2_values[q], ref.p2_gradients[q], ref.rule->weights[q], g);
+  VESICLE_ASSERT(ok);
+  return g;
+}
+
 void SurfaceGeometry::update() {
   VESICLE_CHECK(nodes_.allFinite(), "surface node positions contain NaN or Inf");
   const Index nq = n_quadrature_points();
-  cache_.resize(static_cast<std::size_t>(n_elements()) * nq);
+  const bool full = cache_mode_ == GeometryCache::full;
+  if (full) cache_.resize(static_cast<std::size_t>(n_elements()) * nq);
   const ReferenceTables& ref = *tables_;
   Index bad_element = -1;
 #pragma omp parallel for schedule(static)
   for (Index t = 0; t < n_elements(); ++t) {
-    const ElementNodes X = element_nodes(*mesh_, nodes_, t);
+    const ElementNodes X = element_nodes(t);
     for (Index q = 0; q < nq; ++q) {
-      auto& g = cache_[static_cast<std::size_t>(t) * nq + q];
-      if (!compute_point(X, ref.p2_values[q], ref.p2_gradients[q], ref.p1_gradients[q],
-                         ref.p2_hessians, ref.rule->weights[q], g)) {
+      QuadraturePointGeometry point;
+      auto& g = full ? cache_[static_cast<std::size_t>(t) * nq + q] : point;
+      if (!compute_first_order(X, ref.p2_values[q], ref.p2_gradients[q], ref.rule->weights[q],
+                               g)) {
 #pragma omp critical(vesicle_degenerate_element)
         if (bad_element < 0 || t < bad_element) bad_element = t;
+      } else if (full) {
+        compute_second_order(X, ref.p2_gradients[q], ref.p1_gradients[q], ref.p2_hessians, g);
       }
     }
   }
@@ -100,25 +120,34 @@ void SurfaceGeometry::update() {
 
 QuadraturePointGeometry SurfaceGeometry::evaluate(Index t, const Vec2& xi) const {
   QuadraturePointGeometry g;
-  const bool ok = compute_point(element_nodes(*mesh_, nodes_, t),
-                                lagrange_values(LagrangeOrder::P2, xi),
-                                lagrange_gradients(LagrangeOrder::P2, xi),
-                                lagrange_gradients(LagrangeOrder::P1, xi),
-                                tables_->p2_hessians, 0.0, g);
+  const ElementNodes X = element_nodes(t);
+  const Eigen::Matrix<double, 6, 2> p2_grad = lagrange_gradients(LagrangeOrder::P2, xi);
+  const bool ok = compute_first_order(X, lagrange_values(LagrangeOrder::P2, xi), p2_grad, 0.0, g);
   VESICLE_CHECK(ok, "degenerate curved element " << t << " at (" << xi.x() << ", " << xi.y()
                                                  << ")");
+  compute_second_order(X, p2_grad, lagrange_gradients(LagrangeOrder::P1, xi), tables_->p2_hessians,
+                       g);
   return g;
 }
 
 Real SurfaceGeometry::area() const {
   Real sum = 0.0;
-  for (const auto& g : cache_) sum += g.JxW;
+  for (Index t = 0; t < n_elements(); ++t) {
+    const ElementNodes X = element_nodes(t);
+    for (Index q = 0; q < n_quadrature_points(); ++q) sum += surface_point(X, q).JxW;
+  }
   return sum;
 }
 
 Real SurfaceGeometry::volume() const {
   Real sum = 0.0;
-  for (const auto& g : cache_) sum += g.x.dot(g.nu) * g.JxW;
+  for (Index t = 0; t < n_elements(); ++t) {
+    const ElementNodes X = element_nodes(t);
+    for (Index q = 0; q < n_quadrature_points(); ++q) {
+      const SurfacePoint g = surface_point(X, q);
+      sum += g.x.dot(g.nu) * g.JxW;
+    }
+  }
   return sum / 3.0;
 }
 

@@ -1,7 +1,8 @@
 #include "mesh/icosphere.hpp"
 
 #include <cmath>
-#include <map>
+#include <algorithm>
+#include <array>
 
 #include "common/error.hpp"
 
@@ -22,16 +23,25 @@ SurfaceMeshData make_icosphere(int level, Real radius) {
       {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
       {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
       {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  // 10 * 4^L + 2 vertices at level L.
+  vertices.reserve(10 * (std::size_t{1} << (2 * level)) + 2);
   for (int l = 0; l < level; ++l) {
-    std::map<std::pair<Index, Index>, Index> midpoint;
+    // Midpoint of each edge, found among the edges of its smaller vertex: every icosphere
+    // vertex has 5 or 6 neighbours, so six slots per vertex hold them (no map of edges).
+    struct Slot {
+      Index other = -1, midpoint = -1;
+    };
+    std::vector<std::array<Slot, 6>> slots(vertices.size());
     auto mid = [&](Index a, Index b) {
-      auto key = std::minmax(a, b);
-      auto it = midpoint.find(key);
-      if (it != midpoint.end()) return it->second;
-      vertices.push_back((vertices[a] + vertices[b]).normalized());
-      const Index m = static_cast<Index>(vertices.size()) - 1;
-      midpoint.emplace(key, m);
-      return m;
+      for (Slot& s : slots[std::min(a, b)]) {
+        if (s.other == std::max(a, b)) return s.midpoint;
+        if (s.other < 0) {
+          vertices.push_back((vertices[a] + vertices[b]).normalized());
+          s = {std::max(a, b), static_cast<Index>(vertices.size()) - 1};
+          return s.midpoint;
+        }
+      }
+      VESICLE_THROW("icosphere: vertex " << std::min(a, b) << " has more than 6 neighbours");
     };
     std::vector<TriangleMesh::Triangle> refined;
     refined.reserve(4 * triangles.size());

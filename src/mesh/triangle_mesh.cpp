@@ -11,8 +11,9 @@ TriangleMesh::TriangleMesh(Index n_vertices, std::vector<Triangle> triangles)
     : n_vertices_(n_vertices), triangles_(std::move(triangles)) {
   VESICLE_CHECK(n_vertices_ > 0, "mesh has no vertices");
   VESICLE_CHECK(!triangles_.empty(), "mesh has no triangles");
-  std::map<Edge, Index> edge_index;
-  triangle_edges_.resize(triangles_.size());
+  // Edges numbered in order of first appearance, looked up among the edges of their smaller
+  // vertex: buckets sized by the half-edges starting there (one allocation, no tree of edges).
+  std::vector<Index> bucket_start(n_vertices_ + 1, 0);
   for (Index t = 0; t < n_triangles(); ++t) {
     const Triangle& tri = triangles_[t];
     for (int j = 0; j < 3; ++j) {
@@ -23,17 +24,34 @@ TriangleMesh::TriangleMesh(Index n_vertices, std::vector<Triangle> triangles)
     VESICLE_CHECK(tri[0] != tri[1] && tri[1] != tri[2] && tri[2] != tri[0],
                   "degenerate triangle " << t << ": repeated vertex (" << tri[0] << ", "
                                          << tri[1] << ", " << tri[2] << ")");
+    for (int j = 0; j < 3; ++j) ++bucket_start[std::min(tri[j], tri[(j + 1) % 3]) + 1];
+  }
+  for (Index v = 0; v < n_vertices_; ++v) bucket_start[v + 1] += bucket_start[v];
+  std::vector<Index> bucket_edges(bucket_start.back());
+  std::vector<Index> bucket_size(n_vertices_, 0);
+  edges_.reserve(triangles_.size() * 3 / 2 + 1);
+  edge_triangles_.reserve(edges_.capacity());
+  triangle_edges_.resize(triangles_.size());
+  for (Index t = 0; t < n_triangles(); ++t) {
+    const Triangle& tri = triangles_[t];
     for (int j = 0; j < 3; ++j) {
-      Index a = tri[j];
-      Index b = tri[(j + 1) % 3];
-      Edge key{std::min(a, b), std::max(a, b)};
-      auto [it, inserted] = edge_index.try_emplace(key, static_cast<Index>(edges_.size()));
-      if (inserted) {
+      const Index a = tri[j];
+      const Index b = tri[(j + 1) % 3];
+      const Edge key{std::min(a, b), std::max(a, b)};
+      Index* bucket = bucket_edges.data() + bucket_start[key[0]];
+      Index& size = bucket_size[key[0]];
+      Index e = -1;
+      for (Index k = 0; k < size && e < 0; ++k) {
+        if (edges_[bucket[k]][1] == key[1]) e = bucket[k];
+      }
+      if (e < 0) {
+        e = static_cast<Index>(edges_.size());
+        bucket[size++] = e;
         edges_.push_back(key);
         edge_triangles_.emplace_back();
       }
-      triangle_edges_[t][j] = it->second;
-      edge_triangles_[it->second].push_back(t);
+      triangle_edges_[t][j] = e;
+      edge_triangles_[e].push_back(t);
     }
   }
 }

@@ -1,6 +1,9 @@
 #include "models/laplace_beltrami_problem.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <ctime>
+#include <numeric>
 
 #include "assembly/scalar_forms.hpp"
 #include "common/stopwatch.hpp"
@@ -8,6 +11,7 @@
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/ellipsoid.hpp"
 #include "mesh/icosphere.hpp"
+#include "models/surface_fields.hpp"
 
 namespace vesicle {
 
@@ -19,7 +23,6 @@ ExactEllipsoid exact_surface(LaplaceBeltramiSurface surface) {
   if (surface == LaplaceBeltramiSurface::sphere) return {1.0, 1.0, 1.0};
   return {ellipsoid_axes[0], ellipsoid_axes[1], ellipsoid_axes[2]};
 }
-
 
 // f = xyz + x, its gradient and Hessian in R^3.
 Real f_exact(const Vec3& x) { return x.x() * x.y() * x.z() + x.x(); }
@@ -39,6 +42,23 @@ Real rhs_exact(const ExactSurfacePoint& p) {
   return -lap_s + f_exact(p.x);
 }
 
+// Wall and process CPU time since the last lap.
+class PhaseClock {
+ public:
+  void lap(Real& wall, Real& cpu) {
+    const auto now = Clock::now();
+    const std::clock_t cpu_now = std::clock();
+    wall = std::chrono::duration<Real>(now - wall_).count();
+    cpu = static_cast<Real>(cpu_now - cpu_) / CLOCKS_PER_SEC;
+    wall_ = now;
+    cpu_ = cpu_now;
+  }
+
+ private:
+  Clock::time_point wall_ = Clock::now();
+  std::clock_t cpu_ = std::clock();
+};
+
 }  // namespace
 
 std::string to_string(LaplaceBeltramiSurface surface) {
@@ -49,7 +69,10 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
                                              const LaplaceBeltramiOptions& options) {
   LaplaceBeltramiResult result;
   result.level = level;
-  auto start = Clock::now();
+  LaplaceBeltramiPhases& wall = result.seconds;
+  LaplaceBeltramiPhases& cpu = result.cpu_seconds;
+  PhaseClock whole;
+  PhaseClock phase;
   SurfaceMeshData data = surface == LaplaceBeltramiSurface::sphere
                              ? make_icosphere(level)
                              : make_ellipsoid(level, ellipsoid_axes[0], ellipsoid_axes[1],
@@ -57,50 +80,56 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
   for (const auto& e : data.mesh.edges()) {
     result.h = std::max(result.h, (data.nodes.row(e[0]) - data.nodes.row(e[1])).norm());
   }
-  const SurfaceGeometry geometry(data.mesh, data.nodes,
-                                 triangle_quadrature(options.quadrature_degree));
+  phase.lap(wall.mesh, cpu.mesh);
+
+  // No curvature here: the forms evaluate the first-order geometry per element instead of
+  // caching 480 bytes per quadrature point.
+  const SurfaceGeometry geometry(data.mesh, std::move(data.nodes),
+                                 triangle_quadrature(options.quadrature_degree),
+                                 GeometryCache::none);
+  phase.lap(wall.geometry, cpu.geometry);
+
   const ElementColoring coloring(data.mesh);
   const ScalarSpace space(data.mesh, LagrangeOrder::P2);
   const BlockLayout layout({{"f", &space, 1}});
   result.dofs = space.n_dofs();
-  result.mesh_seconds = seconds_since(start);
-
-  start = Clock::now();
   SystemMatrix A(layout, {{0, 0, 0, 0}});
   add_mass_stiffness(A, geometry, coloring, 0, 1.0, 1.0);
   const ExactEllipsoid exact = exact_surface(surface);
-  const VecX b = assemble_load(geometry, coloring, space, [&](const QuadraturePointGeometry& g) {
+  const VecX b = assemble_load(geometry, coloring, space, [&](const SurfacePoint& g) {
     return rhs_exact(exact.lift(g.x));
   });
-  result.assembly_seconds = seconds_since(start);
+  phase.lap(wall.assembly, cpu.assembly);
 
-  start = Clock::now();
   auto solver = make_linear_solver(options.solver);
   solver->factorize(A.matrix());
   VecX f_h = VecX::Zero(space.n_dofs());
   solver->solve(b, f_h);
-  result.solve_seconds = seconds_since(start);
+  phase.lap(wall.solve, cpu.solve);
 
-  start = Clock::now();
-  Real l2 = 0.0;
-  Real h1 = 0.0;
+  // Per-element squared errors, summed in element order: the same sums with any thread count.
+  const ReferenceTables& tables = geometry.tables();
+  std::vector<Real> l2(geometry.n_elements()), h1(geometry.n_elements());
+#pragma omp parallel for schedule(static)
   for (Index t = 0; t < geometry.n_elements(); ++t) {
-    const auto dofs = space.element_dofs(t);
-    Eigen::Matrix<double, 6, 1> local;
-    for (int a = 0; a < 6; ++a) local[a] = f_h[dofs[a]];
+    const ElementNodes X = geometry.element_nodes(t);
+    const Eigen::Matrix<double, 6, 1> local = element_values(f_h, space.element_dofs(t));
+    l2[t] = 0.0;
+    h1[t] = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const SurfacePoint g = geometry.surface_point(X, q);
       const ExactSurfacePoint p = exact.lift(g.x);
-      const Real value = geometry.tables().p2_values[q].dot(local);
-      const Vec3 grad = g.grad_p2 * local;
+      const Real value = tables.p2_values[q].dot(local);
+      const Vec3 grad = surface_gradients<1>(g, tables.p2_gradients[q].transpose() * local);
       const Vec3 grad_exact = f_gradient(p.x) - f_gradient(p.x).dot(p.nu) * p.nu;
-      l2 += g.JxW * std::pow(value - f_exact(p.x), 2);
-      h1 += g.JxW * (grad - grad_exact).squaredNorm();
+      l2[t] += g.JxW * std::pow(value - f_exact(p.x), 2);
+      h1[t] += g.JxW * (grad - grad_exact).squaredNorm();
     }
   }
-  result.l2_error = std::sqrt(l2);
-  result.h1_error = std::sqrt(h1);
-  result.error_seconds = seconds_since(start);
+  result.l2_error = std::sqrt(std::accumulate(l2.begin(), l2.end(), 0.0));
+  result.h1_error = std::sqrt(std::accumulate(h1.begin(), h1.end(), 0.0));
+  phase.lap(wall.error, cpu.error);
+  whole.lap(wall.total, cpu.total);
   return result;
 }
 

@@ -14,6 +14,16 @@ enum class LaplaceBeltramiSurface {
   ellipsoid  ///< ellipsoid (1, 0.8, 0.6), same f, g = -Lap_S f + f computed from the exact surface
 };
 
+/// Time of each phase of one solve, seconds.
+struct LaplaceBeltramiPhases {
+  Real mesh = 0;      ///< icosphere (or ellipsoid) connectivity and P2 node positions
+  Real geometry = 0;  ///< SurfaceGeometry: element checks (GeometryCache::none)
+  Real assembly = 0;  ///< colouring, sparsity pattern, matrix and load vector
+  Real solve = 0;     ///< analysis, factorization, solve and residual check
+  Real error = 0;     ///< L2 and H1 errors
+  Real total = 0;     ///< all of the above
+};
+
 /// Result of one solve on one mesh level.
 struct LaplaceBeltramiResult {
   int level = 0;
@@ -21,13 +31,14 @@ struct LaplaceBeltramiResult {
   Index dofs = 0;
   Real l2_error = 0;   ///< ||f_h - f o lift||_{L2(S_h)}
   Real h1_error = 0;   ///< ||grad_{S_h} f_h - (P grad f) o lift||_{L2(S_h)}
-  // Wall time of each phase, seconds.
-  Real mesh_seconds = 0, assembly_seconds = 0, solve_seconds = 0, error_seconds = 0;
+  LaplaceBeltramiPhases seconds;      ///< wall time
+  LaplaceBeltramiPhases cpu_seconds;  ///< process CPU time (all threads): unlike the wall
+                                      ///< time, not inflated when other jobs share the cores
 };
 
 struct LaplaceBeltramiOptions {
   int quadrature_degree = 8;
-  std::string solver = "umfpack";
+  std::string solver = "cholmod";  ///< symmetric positive definite: Cholesky
 };
 
 /// Solves on the icosphere (or its image on the ellipsoid) of the given level with P2 elements

@@ -39,7 +39,7 @@ void ShapeOperatorField::update(const SurfaceGeometry& geometry, const ElementCo
   Eigen::MatrixX3d nodal(space.n_dofs(), 3);
   for (int c = 0; c < 3; ++c) {
     const VecX b = assemble_load(geometry, coloring, space,
-                                 [c](const QuadraturePointGeometry& g) { return g.nu[c]; });
+                                 [c](const SurfacePoint& g) { return g.nu[c]; });
     VecX x;
     solver.solve(b, x);
     nodal.col(c) = x;

@@ -55,8 +55,52 @@ TEST(ScalarForms, MassIntegratesOneAndStiffnessKillsConstants) {
   EXPECT_LT((K.matrix() * constant).norm(), 1e-11);
   // Load of f = 1 gives the lumped areas, summing to the area.
   const VecX b = assemble_load(f.geometry, f.coloring, f.p2,
-                               [](const QuadraturePointGeometry&) { return 1.0; });
+                               [](const SurfacePoint&) { return 1.0; });
   EXPECT_NEAR(b.sum(), f.geometry.area(), 1e-12);
+}
+
+TEST(ScalarForms, StiffnessFromTheInverseMetricEqualsTheSurfaceGradientForm) {
+  // The element loop integrates dphi^T g^{-1} dphi; the cached surface gradients give the same
+  // matrix as sum JxW G^T G.
+  Fixture f;
+  SystemMatrix K(f.layout, {{0, 0, 0, 0}});
+  add_mass_stiffness(K, f.geometry, f.coloring, 0, 0.0, 1.0);
+  SystemMatrix expected(f.layout, {{0, 0, 0, 0}});
+  for (Index t = 0; t < f.geometry.n_elements(); ++t) {
+    Eigen::Matrix<double, 6, 6> local = Eigen::Matrix<double, 6, 6>::Zero();
+    for (Index q = 0; q < f.geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = f.geometry.at(t, q);
+      local += g.JxW * g.grad_p2.transpose() * g.grad_p2;
+    }
+    expected.add(t, 0, 0, 0, 0, local);
+  }
+  EXPECT_LT((K.matrix() - expected.matrix()).norm(), 1e-13 * expected.matrix().norm());
+}
+
+TEST(ScalarForms, SameMatrixWithoutTheGeometryCache) {
+  Fixture f;
+  const SurfaceGeometry light(f.d.mesh, f.d.nodes, triangle_quadrature(8), GeometryCache::none);
+  SystemMatrix cached(f.layout, {{0, 0, 0, 0}});
+  SystemMatrix uncached(f.layout, {{0, 0, 0, 0}});
+  add_mass_stiffness(cached, f.geometry, f.coloring, 0, 1.0, 1.0);
+  add_mass_stiffness(uncached, light, f.coloring, 0, 1.0, 1.0);
+  for (Index k = 0; k < cached.matrix().nonZeros(); ++k) {
+    ASSERT_EQ(cached.matrix().valuePtr()[k], uncached.matrix().valuePtr()[k]) << "entry " << k;
+  }
+}
+
+TEST(SystemMatrix, PatternIsTheElementCouplings) {
+  // Entry (i, j) of a P2-P2 block exists exactly when DoFs i and j share an element.
+  Fixture f;
+  SystemMatrix A(f.layout, {{0, 0, 0, 0}});
+  std::set<std::pair<Index, Index>> coupled;
+  for (Index t = 0; t < f.d.mesh.n_triangles(); ++t) {
+    for (Index i : f.p2.element_dofs(t)) {
+      for (Index j : f.p2.element_dofs(t)) coupled.insert({i, j});
+    }
+  }
+  EXPECT_EQ(A.matrix().nonZeros(), static_cast<Index>(coupled.size()));
+  for (const auto& [i, j] : coupled) ASSERT_GE(A.find(i, j), 0) << i << ", " << j;
 }
 
 TEST(SystemMatrix, PatternHoldsOnlyTheCoupledBlocks) {

@@ -123,12 +123,34 @@ TEST(SurfaceGeometry, InvertedElementIsReported) {
   // Collapse element 3 onto a point: all its nodes at the same position.
   const auto dofs = d.mesh.p2_nodes(3);
   for (Index n : dofs) d.nodes.row(n) = d.nodes.row(dofs[0]);
-  try {
-    SurfaceGeometry geometry(d.mesh, d.nodes, triangle_quadrature(4));
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+  for (GeometryCache cache : {GeometryCache::full, GeometryCache::none}) {
+    try {
+      SurfaceGeometry geometry(d.mesh, d.nodes, triangle_quadrature(4), cache);
+      FAIL() << "expected an error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+    }
   }
+}
+
+TEST(SurfaceGeometry, SurfacePointIsTheFirstOrderOfTheCache) {
+  const SurfaceMeshData d = make_icosphere(2);
+  const SurfaceGeometry full(d.mesh, d.nodes, triangle_quadrature(8));
+  const SurfaceGeometry light(d.mesh, d.nodes, triangle_quadrature(8), GeometryCache::none);
+  for (Index t = 0; t < full.n_elements(); ++t) {
+    const ElementNodes X = light.element_nodes(t);
+    for (Index q = 0; q < full.n_quadrature_points(); ++q) {
+      const SurfacePoint p = light.surface_point(X, q);
+      const QuadraturePointGeometry& g = full.at(t, q);
+      ASSERT_EQ(p.x, g.x);
+      ASSERT_EQ(p.J, g.J);
+      ASSERT_EQ(p.g_inv, g.g_inv);
+      ASSERT_EQ(p.JxW, g.JxW);
+      ASSERT_EQ(p.nu, g.nu);
+    }
+  }
+  EXPECT_EQ(light.area(), full.area());
+  EXPECT_EQ(light.volume(), full.volume());
 }
 
 TEST(SurfaceGeometry, SameCacheWithOneAndTwoThreads) {
