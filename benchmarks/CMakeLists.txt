@@ -17,3 +17,7 @@ if(METIS_INCLUDE_DIR AND METIS_LIBRARY)
   target_link_libraries(flow_system_benchmark PRIVATE ${METIS_LIBRARY})
   target_compile_definitions(flow_system_benchmark PRIVATE VESICLE_BENCHMARK_HAVE_METIS)
 endif()
+
+# The kernels of one time step (geometry update, each assembly, each solve fresh and lagged).
+add_executable(step_kernels_benchmark step_kernels_benchmark.cpp)
+target_link_libraries(step_kernels_benchmark PRIVATE vesicle_models benchmark::benchmark)

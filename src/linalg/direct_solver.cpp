@@ -79,9 +79,12 @@ void DirectSolver::factorize(const SparseMatrix& A) {
     analyzed_ = true;
     ++analyze_count_;
   }
+  const auto start = std::chrono::steady_clock::now();
   factorize_values();
   factorized_ = true;
   ++factorize_count_;
+  count_factorization(rows(), std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                            start).count());
 }
 
 SolveStats DirectSolver::solve(const VecX& b, VecX& x) {

@@ -49,4 +49,17 @@ class LinearSolver {
   virtual std::string name() const = 0;
 };
 
+/// Numeric factorizations of one matrix size, counted over the whole process.
+struct FactorizationCount {
+  long count = 0;
+  double seconds = 0;  ///< wall time of the numeric phases (symbolic analyses excluded)
+};
+
+/// Every DirectSolver::factorize reports here, by the number of rows of its matrix: lets a
+/// benchmark count the (re)factorizations of systems whose solvers it cannot reach (those
+/// owned by a Simulation); each system of a step has its own size. Thread-safe.
+void count_factorization(Index rows, double seconds);
+/// The count so far for matrices of `rows` rows (zero if there was none).
+FactorizationCount factorization_count(Index rows);
+
 }  // namespace vesicle

@@ -1,6 +1,7 @@
 #include "linalg/make_linear_solver.hpp"
 
 #include "common/error.hpp"
+#include "linalg/cholmod_solver.hpp"
 #include "linalg/lagged_factorization_solver.hpp"
 #include "linalg/mumps_solver.hpp"
 #include "linalg/sparse_lu_solver.hpp"
@@ -9,13 +10,15 @@
 namespace vesicle {
 
 std::vector<std::string> linear_solver_names() {
-  return {"umfpack", "sparselu", "mumps", "lagged_umfpack", "lagged_sparselu", "lagged_mumps"};
+  return {"umfpack",      "sparselu",       "mumps",  "lagged_umfpack", "lagged_sparselu",
+          "lagged_mumps", "cholmod"};
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name) {
   if (name == "umfpack") return std::make_unique<UmfpackSolver>();
   if (name == "sparselu") return std::make_unique<SparseLuSolver>();
   if (name == "mumps") return std::make_unique<MumpsSolver>();
+  if (name == "cholmod") return std::make_unique<CholmodSolver>();
   if (name == "lagged_umfpack") {
     return std::make_unique<LaggedFactorizationSolver>(std::make_shared<UmfpackSolver>());
   }

@@ -144,8 +144,10 @@ CahnHilliardResult CahnHilliardStep::solve(const SurfaceGeometry& geometry,
 
   start = Clock::now();
   solver_->factorize(matrix_.matrix());
-  VecX x;
+  // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
+  VecX x = last_solution_;
   const SolveStats stats = solver_->solve(rhs_, x);
+  last_solution_ = x;
   result.solve_seconds = seconds_since(start);
   result.iterations = stats.iterations;
   result.relative_residual = stats.relative_residual;

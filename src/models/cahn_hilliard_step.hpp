@@ -63,6 +63,8 @@ class CahnHilliardStep {
                            const VecX& w, Real tau);
 
   const BlockLayout& layout() const { return layout_; }
+  /// Unknowns of the system on `mesh`: 2 n_P2 (phi, mu).
+  static Index system_size(const TriangleMesh& mesh) { return 2 * mesh.n_p2_nodes(); }
   const ModelParameters& parameters() const { return parameters_; }
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
   const SparseMatrix& matrix() const { return matrix_.matrix(); }
@@ -78,6 +80,7 @@ class CahnHilliardStep {
   SystemMatrix matrix_;
   VecX rhs_;
   std::unique_ptr<LinearSolver> solver_;
+  VecX last_solution_;  // (phi, mu) of the last solve, empty at first
 };
 
 }  // namespace vesicle

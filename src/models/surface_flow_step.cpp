@@ -28,6 +28,7 @@ constexpr int mh(int b) { return b; }
 constexpr int my(int i, int a) { return 6 + 6 * i + a; }
 
 using LocalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
+using Mat66 = Eigen::Matrix<double, 6, 6>;
 
 // The mesh equations (MODEL.md 3.3, last two lines) at one quadrature point:
 //   rows s_c: (Y.nu, s) - tau_u (u.nu, s)     rows Z_(a,i): (H nu, Z) + (grad_C Y, grad_C Z)
@@ -118,6 +119,11 @@ SurfaceFlowStep::SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters
   VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
 }
 
+Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
+  const Index n2 = mesh.n_p2_nodes(), n1 = mesh.n_vertices();
+  return parameters.surface_moves() ? 7 * n2 + n1 : 4 * n2 + n1 + 1;
+}
+
 void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
                                const ShapeOperatorField& B, const FlowStepInput& in) {
   const ModelParameters& par = parameters_;
@@ -173,29 +179,28 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
           grad_vn.col(lu(i, a)) = g.nu[i] * G.col(a) - N[a] * g.B.col(i);
         }
       }
-      for (int a = 0; a < 6; ++a) {
-        for (int b = 0; b < 6; ++b) {
-          const Real NN = JxW * N[a] * N[b];
-          const Real GG = JxW * G.col(a).dot(G.col(b));
-          const Real transport = JxW * N[a] * G.col(b).dot(w);
-          for (int i = 0; i < 3; ++i) {
-            // time derivative, friction, advection grad_w u (componentwise)
-            L(lu(i, a), lu(i, b)) += (1.0 / tau + par.gamma) * NN + transport;
-            // (2/Re)(sigma(u), grad_P v) = (1/Re)[P_ij grad phi_a . grad phi_b
-            //                                     + d_j phi_a d_i phi_b]
-            for (int j = 0; j < 3; ++j) {
-              L(lu(i, a), lu(j, b)) +=
-                  (P(i, j) * GG + JxW * G(j, a) * G(i, b)) / par.Re;
-            }
-          }
+      // The scalar 6 x 6 operators of this point, each used by several component blocks.
+      const Eigen::Matrix<double, 6, 1> NJ = JxW * N;
+      const Mat66 NN = NJ * N.transpose();                   // JxW phi_a phi_b
+      const Mat66 GG = JxW * (G.transpose() * G);            // JxW grad phi_a . grad phi_b
+      // time derivative, friction, advection grad_w u (componentwise): the same for all i
+      const Mat66 uu_diagonal =
+          (1.0 / tau + par.gamma) * NN + NJ * (G.transpose() * w).transpose();
+      const Real inv_Re = 1.0 / par.Re;
+      for (int i = 0; i < 3; ++i) {
+        L.block<6, 6>(lu(i, 0), lu(i, 0)) += uu_diagonal;
+        // (2/Re)(sigma(u), grad_P v) = (1/Re)[P_ij grad phi_a . grad phi_b + d_j phi_a d_i phi_b]
+        for (int j = 0; j < 3; ++j) {
+          L.block<6, 6>(lu(i, 0), lu(j, 0)) +=
+              (P(i, j) * inv_Re) * GG + (JxW * inv_Re) * G.row(j).transpose() * G.row(i);
         }
+        // pressure -(p, div_P v) and continuity -(div_P u, q), div_P(phi_a e_i) = d_i phi_a
+        const Eigen::Matrix<double, 6, 3> d = -JxW * G.row(i).transpose() * N1.transpose();
+        L.block<6, 3>(lu(i, 0), lp(0)) += d;
+        L.block<3, 6>(lp(0), lu(i, 0)) += d.transpose();
+      }
+      for (int a = 0; a < 6; ++a) {
         for (int i = 0; i < 3; ++i) {
-          // pressure -(p, div_P v) and continuity -(div_P u, q), div_P(phi_a e_i) = d_i phi_a
-          for (int c = 0; c < 3; ++c) {
-            const Real d = -JxW * N1[c] * G(i, a);
-            L(lu(i, a), lp(c)) += d;
-            L(lp(c), lu(i, a)) += d;
-          }
           r[lu(i, a)] += JxW * N[a] * u_old[i] / tau;
           if (phase) {
             r[lu(i, a)] += JxW * mu * grad_phi[i] * N[a];  // b_T = mu grad phi
@@ -208,32 +213,24 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
         }
       }
       if (moving_) {
-        for (int b = 0; b < 6; ++b) {
-          // f = k H: grad(k phi_b) = k grad phi_b + phi_b k' grad phi.
-          const Vec3 grad_kH = k * G.col(b) + N[b] * dk * grad_phi;
-          const Real normal_density = k * beta - (gl ? s * g_gl : 0.0);
-          for (int i = 0; i < 3; ++i) {
-            for (int a = 0; a < 6; ++a) {
-              const int row = lu(i, a);
-              L(row, lh(b)) += JxW * (-grad_kH.dot(grad_vn.col(row)) +
-                                      normal_density * N[b] * N[a] * g.nu[i]);
-              // kinematic row, scaled by tau: (Y.nu, s) - tau (u.nu, s)
-              L(lh(a), lu(i, b)) -= tau * JxW * N[a] * N[b] * g.nu[i];
-            }
-          }
+        // f = k H: grad(k phi_b) = k grad phi_b + phi_b k' grad phi (column b).
+        const Eigen::Matrix<double, 3, 6> grad_kH = k * G + (dk * grad_phi) * N.transpose();
+        const Real normal_density = k * beta - (gl ? s * g_gl : 0.0);
+        Eigen::Matrix<double, 18, 1> nu_N;  // (v.nu) of v = phi_a e_i, row lu(i, a)
+        for (int i = 0; i < 3; ++i) nu_N.segment<6>(lu(i, 0)) = g.nu[i] * N;
+        L.block<18, 6>(lu(0, 0), lh(0)) +=
+            JxW * (normal_density * nu_N * N.transpose() - grad_vn.transpose() * grad_kH);
+        for (int i = 0; i < 3; ++i) {
+          // kinematic row, scaled by tau: (Y.nu, s) - tau (u.nu, s)
+          L.block<6, 6>(lh(0), lu(i, 0)) -= (tau * g.nu[i]) * NN;
         }
         add_mesh_equations(
             L, r, g, N, [](int a) { return lh(a); }, [](int i, int a) { return ly(i, a); },
             [](int b) { return lh(b); }, [](int i, int b) { return ly(i, b); });
       } else {
-        for (int a = 0; a < 6; ++a) {
-          for (int b = 0; b < 6; ++b) {
-            const Real NN = JxW * N[a] * N[b];
-            for (int i = 0; i < 3; ++i) {
-              L(lu(i, a), lh(b)) += NN * g.nu[i];  // (lambda, v.nu)
-              L(lh(b), lu(i, a)) += NN * g.nu[i];  // (u.nu, s) = 0
-            }
-          }
+        for (int i = 0; i < 3; ++i) {
+          L.block<6, 6>(lu(i, 0), lh(0)) += g.nu[i] * NN;  // (lambda, v.nu)
+          L.block<6, 6>(lh(0), lu(i, 0)) += g.nu[i] * NN;  // (u.nu, s) = 0 (NN is symmetric)
         }
         p1_local += JxW * N1;
       }
@@ -258,7 +255,8 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
   result.assembly_seconds = seconds_since(start);
 
   start = Clock::now();
-  VecX x;
+  // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
+  VecX x = last_solution_;
   SolveStats stats;
   if (moving_) {
     solver_->factorize(matrix_.matrix());
@@ -285,8 +283,8 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
     b.head(n) = rhs_;
     solver_->factorize(augmented);
     stats = solver_->solve(b, x);
-    x.conservativeResize(n);
   }
+  last_solution_ = x;
   result.solve_seconds = seconds_since(start);
   result.iterations = stats.iterations;
   result.relative_residual = stats.relative_residual;

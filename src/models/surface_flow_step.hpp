@@ -44,6 +44,10 @@ class SurfaceFlowStep {
                        const ShapeOperatorField& B, const FlowStepInput& input);
 
   const BlockLayout& layout() const { return layout_; }
+  /// Unknowns of the system solve() factorizes on `mesh`: 7 n_P2 + n_P1 (u, p, H, Y) on a
+  /// moving surface, 4 n_P2 + n_P1 + 1 (u, p, lambda and the mean-pressure multiplier) on a
+  /// stationary one.
+  static Index system_size(const TriangleMesh& mesh, const ModelParameters& parameters);
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
   const SparseMatrix& matrix() const { return matrix_.matrix(); }
   const VecX& rhs() const { return rhs_; }
@@ -61,6 +65,7 @@ class SurfaceFlowStep {
   VecX rhs_;
   VecX p1_mass_;  // (1, q) for the zero-mean pressure constraint (stationary only)
   std::unique_ptr<LinearSolver> solver_;
+  VecX last_solution_;  // of the system solved (augmented on a stationary surface); empty at first
 };
 
 /// Pre-relaxation of the initial P2 mesh (MODEL.md 3.3 "First step"): solves the curvature and
