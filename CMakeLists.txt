@@ -12,10 +12,20 @@ endif()
 option(VESICLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VESICLE_BUILD_TESTS "Build the test suite" ON)
 option(VESICLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(VESICLE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; docs/fuzzing.md)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VESICLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VESICLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VESICLE_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for everything the targets reach, not only the target sources.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -56,11 +66,16 @@ add_subdirectory(src/assembly)
 add_subdirectory(src/io)
 add_subdirectory(src/models)
 add_subdirectory(src/time)
+add_subdirectory(src/analysis)
 add_subdirectory(src/cli)
 
 if(VESICLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(VESICLE_FUZZ OR VESICLE_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 if(VESICLE_BUILD_BENCHMARKS)

@@ -2,6 +2,7 @@
 # Sets up a fresh Debian 12 machine for vesicle and builds it. Safe to run again.
 #   scripts/setup.sh            # release build in build/release
 #   scripts/setup.sh debug      # ASan+UBSan debug build in build/debug
+#   scripts/setup.sh fuzz       # clang libFuzzer targets in build/fuzz (docs/fuzzing.md)
 set -euo pipefail
 preset="${1:-release}"
 cd "$(dirname "$0")/.."
@@ -13,6 +14,8 @@ packages=(
   libopenblas0-serial libmumps-seq-dev libmetis-dev zlib1g-dev
   python3 python3-numpy python3-matplotlib python3-vtk9
 )
+# libFuzzer ships in libclang-rt-14-dev; clang needs libomp for find_package(OpenMP).
+if [[ $preset == fuzz ]]; then packages+=(clang libclang-rt-14-dev libomp-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,9 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cli/bench_command.hpp"
 #include "cli/config_command.hpp"
+#include "cli/convergence_command.hpp"
 #include "cli/mesh_command.hpp"
+#include "cli/plot_command.hpp"
+#include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
 #include "cli/verify_command.hpp"
 #include "common/error.hpp"
 #include "common/version.hpp"
@@ -17,6 +22,11 @@ int main(int argc, char** argv) {
   vesicle::cli::add_verify_command(app);
   vesicle::cli::add_mesh_command(app);
   vesicle::cli::add_config_command(app);
+  vesicle::cli::add_sweep_command(app);
+  vesicle::cli::add_plot_command(app);
+  vesicle::cli::add_render_command(app);
+  vesicle::cli::add_bench_command(app);
+  vesicle::cli::add_convergence_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -244,8 +244,7 @@ void run(const RunOptions& options) {
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 
   if (result.reason == StopReason::failure) {
-    VESICLE_THROW("run failed at step " << result.failed_step << " (t = " << result.failed_t
-                                        << "): " << result.message
+    VESICLE_THROW("run failed: " << result.message
                                         << "; results and a checkpoint of the last good step ("
                                         << simulation.step_count() << ") are in '"
                                         << dir.string() << "'");
@@ -269,8 +268,7 @@ void add_run_command(CLI::App& app) {
       "run",
       "run a simulation; without a config file, the built-in default example (phi0, Re = 3, "
       "k = 0.02, icosphere level 4)");
-  cmd->add_option("config", options->config_file, "TOML configuration (see `vesicle config --list`)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("config", options->config_file, "TOML configuration (see `vesicle config --list`)");
   cmd->add_option("--output,-o", options->output, "output folder")->capture_default_str();
   cmd->add_option("--set", options->overrides, "override a key: --set key=value (repeatable)");
   cmd->add_flag("--overwrite", options->overwrite, "replace a run already in the output folder");

@@ -23,7 +23,11 @@ SurfaceMeshData make_surface(const Config& c) {
                       static_cast<int>(c.get_int("torus_n_major")),
                       static_cast<int>(c.get_int("torus_n_minor")));
   }
-  return read_mesh(c.get_string("mesh_file"));
+  try {
+    return read_mesh(c.get_string("mesh_file"));
+  } catch (const Error& e) {
+    VESICLE_THROW(c.describe("mesh_file") << ": " << e.what());
+  }
 }
 
 ReducedModel reduced_model(const std::string& name) {

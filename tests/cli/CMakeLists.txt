@@ -205,6 +205,296 @@ vesicle_cli_test(cli_run_bad_key EXIT 1 ONE_LINE_STDERR
   STDERR "--set epss=0.1: unknown key 'epss' \\(did you mean 'eps'\\?\\)"
   ARGS run --output run_bad --set epss=0.1)
 
+# ---- bad-input catalogue (docs/errors.md) ----
+# One test per bad input, run as a user runs vesicle: exit status 1 and the one-line message
+# "vesicle: error: <file>:<line>: <what was wrong and what was expected>" (or the key, the
+# --set assignment or the folder). Unit-level variants: tests/io/mesh_reader_errors_test.cpp,
+# tests/io/config/ (config_reader_test.cpp; simulation_key_ranges_test.cpp has every key's range).
+set(bad_config ${cli_data}/config)
+set(bad_mesh ${cli_data}/meshes/bad)
+
+# Malformed TOML: the parser's file:line:column.
+vesicle_cli_test(cli_bad_toml_syntax
+  ARGS run ${bad_config}/syntax_error.toml --output bad_input_run
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*syntax_error\\.toml:2:11: Error while parsing key-value pair: expected a comment or whitespace")
+vesicle_cli_test(cli_bad_toml_duplicate_key
+  ARGS config --check ${bad_config}/duplicate_key.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*duplicate_key\\.toml:2:7: [^\n]*cannot redefine existing [^\n]*'eps'")
+vesicle_cli_test(cli_bad_toml_table
+  ARGS config --check ${bad_config}/nested_table.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*nested_table\\.toml:2: 'model' is a table: nested tables and dotted keys are not supported")
+# Unknown or misspelled key, in a file given to `vesicle run`.
+vesicle_cli_test(cli_bad_key_in_run_file
+  ARGS run ${bad_config}/unknown_key.toml --output bad_input_run
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*unknown_key\\.toml:3: unknown key 'epss' \\(did you mean 'eps'\\?\\)\n$")
+# Wrong type.
+vesicle_cli_test(cli_bad_type_string_for_real
+  ARGS config --check ${bad_config}/wrong_type.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*wrong_type\\.toml:2: key 'eps' expects a real number, got string \"abc\"\n$")
+vesicle_cli_test(cli_bad_type_real_for_integer
+  ARGS run --output bad_input_run --set level=4.5
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --set level=4\\.5: key 'level' expects an integer, got \"4\\.5\"\n$")
+vesicle_cli_test(cli_bad_type_integer_for_boolean
+  ARGS config --check ${bad_config}/integer_for_boolean.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*integer_for_boolean\\.toml:1: key 'gl_normal_force' expects a boolean \\(true or false\\), got integer 1\n$")
+vesicle_cli_test(cli_bad_type_array
+  ARGS config --check ${bad_config}/array_value.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*array_value\\.toml:1: key 'eps' expects a real number, got an array\n$")
+vesicle_cli_test(cli_bad_type_infinite_real
+  ARGS config --check ${bad_config}/infinite_real.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*infinite_real\\.toml:1: key 'eps' expects a finite real number, got real inf\n$")
+vesicle_cli_test(cli_bad_choice
+  ARGS run --output bad_input_run --set surface=icosphre
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --set surface=icosphre: key 'surface' = \"icosphre\" is not an allowed value \\(did you mean \"icosphere\"\\?\\): expected one of icosphere, ellipsoid, torus, file\n$")
+vesicle_cli_test(cli_bad_set_syntax
+  ARGS run --output bad_input_run --set eps
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --set eps: expected key=value \\(for example --set eps=0\\.02\\)\n$")
+# Value out of range: the physical parameters the issue names, at and beyond their bound, given
+# to `vesicle run` (every other numeric key: tests/io/config/simulation_key_ranges_test.cpp).
+foreach(case "eps|0|> 0" "eps|-0.02|> 0" "tau|0|> 0" "tau|-0.001|> 0" "Re|0|> 0" "Re|-3|> 0"
+             "k1|-0.02|>= 0" "k2|-1|>= 0" "K0|0|< 0" "K0|10|< 0")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 key)
+  list(GET fields 1 value)
+  list(GET fields 2 range)
+  string(REGEX REPLACE "[^A-Za-z0-9]" "_" value_name "${value}")
+  string(REPLACE "." "\\." value_regex "${value}")
+  vesicle_cli_test(cli_bad_range_${key}_${value_name}
+    ARGS run --output bad_input_run --set ${key}=${value}
+    EXIT 1 ONE_LINE_STDERR
+    STDERR "^vesicle: error: --set ${key}=${value_regex}: key '${key}' = ${value_regex} is out of range: expected ${range}\n$")
+endforeach()
+vesicle_cli_test(cli_bad_range_in_run_file
+  ARGS run ${bad_config}/negative_stiffness.toml --output bad_input_run
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*negative_stiffness\\.toml:3: key 'k2' = -0\\.5 is out of range: expected >= 0\n$")
+vesicle_cli_test(cli_bad_range_K0_in_file
+  ARGS config --check ${bad_config}/out_of_range_upper.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*out_of_range_upper\\.toml:1: key 'K0' = 5 is out of range: expected < 0\n$")
+# Checks across keys: both keys and where each value came from.
+vesicle_cli_test(cli_bad_torus_radii
+  ARGS config --check ${bad_config}/torus_radii.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: torus_r must be smaller than torus_R: torus_r = 1\\.5 \\([^\n]*torus_radii\\.toml:3\\), torus_R = 1 \\([^\n]*torus_radii\\.toml:2\\)\n$")
+vesicle_cli_test(cli_bad_file_surface_without_mesh
+  ARGS run --output bad_input_run --set surface=file
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: surface = \"file\" needs a mesh_file: surface = \"file\" \\(--set surface=file\\), mesh_file = \"\" \\(default\\)\n$")
+vesicle_cli_test(cli_bad_tau_exceeds_t_end
+  ARGS run --output bad_input_run --set tau=0.05 --set t_end=0.01
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: the time step must not exceed the end time: tau = 0\\.05 \\(--set tau=0\\.05\\), t_end = 0\\.01 \\(--set t_end=0\\.01\\)\n$")
+vesicle_cli_test(cli_bad_t_end_exceeds_t_max
+  ARGS run --output bad_input_run --set t_end=600
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: t_end must not exceed t_max: t_end = 600 \\(--set t_end=600\\), t_max = 500 \\(default\\)\n$")
+# Missing configuration file given to `vesicle run` (CLI11 checks it before vesicle reads it).
+vesicle_cli_test(cli_bad_missing_config_run
+  ARGS run no_such_config.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: cannot read configuration file 'no_such_config\\.toml': ")
+
+# Bad meshes through `vesicle mesh load` (every defect of tests/data/meshes/bad/README.md that
+# the issue lists; open.off, malformed and missing files are in the mesh load section above).
+vesicle_cli_test(cli_bad_mesh_nonmanifold_edge
+  ARGS mesh load ${bad_mesh}/nonmanifold_edge.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/nonmanifold_edge\\.off: non-manifold edge \\(0, 1\\) shared by 4 triangles")
+vesicle_cli_test(cli_bad_mesh_nonmanifold_vertex
+  ARGS mesh load ${bad_mesh}/nonmanifold_vertex.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/nonmanifold_vertex\\.off: non-manifold vertex 0")
+vesicle_cli_test(cli_bad_mesh_inconsistent_orientation
+  ARGS mesh load ${bad_mesh}/inconsistent_orientation.obj
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/inconsistent_orientation\\.obj: inconsistent orientation: triangles 0 and 3")
+vesicle_cli_test(cli_bad_mesh_inward
+  ARGS mesh load ${bad_mesh}/inward.ply
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/inward\\.ply: enclosed volume -1\\.33333 is negative: normals point inward")
+vesicle_cli_test(cli_bad_mesh_duplicate_triangle
+  ARGS mesh load ${bad_mesh}/duplicate_triangle.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/duplicate_triangle\\.off: duplicate triangle 8 \\(same vertices as triangle 0\\)")
+vesicle_cli_test(cli_bad_mesh_repeated_vertex
+  ARGS mesh load ${bad_mesh}/repeated_vertex.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/repeated_vertex\\.off:11: degenerate face 2: repeated vertex \\(1, 1, 4\\)")
+vesicle_cli_test(cli_bad_mesh_zero_area
+  ARGS mesh load ${bad_mesh}/zero_area.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/zero_area\\.off: degenerate triangle 5 \\(vertices 0, 4, 1\\) has \\(near\\) zero area")
+vesicle_cli_test(cli_bad_mesh_isolated_vertex
+  ARGS mesh load ${bad_mesh}/isolated_vertex.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/isolated_vertex\\.off: isolated vertex 6 \\(in no triangle\\)")
+vesicle_cli_test(cli_bad_mesh_nan_coordinate
+  ARGS mesh load ${bad_mesh}/nan_coordinate.obj
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/nan_coordinate\\.obj:3: non-finite coordinate 'nan' for y coordinate of vertex 3")
+vesicle_cli_test(cli_bad_mesh_empty_file
+  ARGS mesh load ${bad_mesh}/empty.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/empty\\.off:[0-9]+: unexpected end of file")
+file(MAKE_DIRECTORY ${cli_work_dir}/a_folder.off)
+vesicle_cli_test(cli_bad_mesh_is_a_folder
+  ARGS mesh load a_folder.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: cannot open mesh file 'a_folder\\.off': Is a directory\n$")
+# ... and as the initial surface of a run (checked before the first step).
+vesicle_cli_test(cli_bad_mesh_in_run
+  ARGS run --output bad_mesh_run --set surface=file --set mesh_file=${bad_mesh}/open.off
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: [^\n]*bad/open\\.off: surface is not closed: edge \\([0-9]+, [0-9]+\\) belongs to only triangle")
+vesicle_cli_test(cli_bad_missing_mesh_in_run
+  ARGS run ${bad_config}/missing_mesh_file.toml --output missing_mesh_run
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: mesh_file = \"no_such_mesh\\.off\" \\([^\n]*missing_mesh_file\\.toml:[0-9]+\\): [^\n]*cannot open mesh file 'no_such_mesh\\.off': No such file or directory\n$")
+
+# Output folders: one that cannot be created, one that cannot be written, one that holds a
+# run (refused; --overwrite replaces it).
+vesicle_cli_test(cli_bad_output_not_creatable
+  ARGS run --output ${bad_config}/good.toml/run --set level=1
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: cannot create output folder '[^\n]*good\\.toml/run': Not a directory\n$")
+vesicle_cli_test(cli_bad_output_not_writable
+  ARGS run --output /proc --set level=1
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: output folder '/proc' is not writable: ")
+file(WRITE ${cli_work_dir}/held_run/diagnostics.csv "step,t\n1,0.001\n")
+vesicle_cli_test(cli_bad_output_holds_run
+  ARGS run --output held_run --set level=1
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: output folder 'held_run' already holds a run \\(diagnostics\\.csv\\)")
+add_test(NAME cli_output_fake_run
+  COMMAND /usr/bin/python3 -c "import json, os\nos.makedirs('overwritten_run', exist_ok=True)\njson.dump({'steps': 999}, open('overwritten_run/summary.json', 'w'))"
+  WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_output_fake_run PROPERTIES LABELS quick FIXTURES_SETUP cli_fake_run)
+vesicle_cli_test(cli_output_overwrite_replaces_run
+  ARGS run --output overwritten_run --overwrite --set level=1 --set max_steps=1
+           --set pre_relax_steps=0
+  STDOUT "stopped: max_steps at t = [^\n]* after 1 steps"
+  FIXTURES_REQUIRED cli_fake_run FIXTURES_SETUP cli_overwritten_run)
+vesicle_cli_python_check(cli_output_overwrite_replaced_summary cli_overwritten_run
+  -c "import json, sys\nsteps = json.load(open('overwritten_run/summary.json'))['steps']\nsys.exit(0 if steps == 1 else f'summary.json not replaced: steps = {steps}')")
+
+# ---- vesicle plot, render, sweep (tiny runs: icosphere level 2, a few steps) ----
+set(tools_example ${PROJECT_SOURCE_DIR}/examples/paper/phi0_Re3_k0.02.toml)
+vesicle_cli_test(cli_tools_run
+  STDOUT "stopped: max_steps at t = .* after 4 steps"
+  ARGS run ${tools_example} --output tools_run --overwrite
+       --set level=2 --set max_steps=4 --set output_interval=2
+  FIXTURES_SETUP cli_tools_run)
+
+# plot: two PNGs of the requested size, not blank; a comparison of two runs with labels.
+vesicle_cli_test(cli_plot
+  STDOUT "wrote tools_plot/energies\\.png" "wrote tools_plot/curvature\\.png"
+  ARGS plot tools_run tools_run --labels "constant k" "same run" --mark-times 0.002
+       --output tools_plot --width 900 --height 600
+  FIXTURES_REQUIRED cli_tools_run FIXTURES_SETUP cli_tools_plot)
+foreach(image energies curvature)
+  vesicle_cli_python_check(cli_plot_${image}_png cli_tools_plot
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py tools_plot/${image}.png --size 900x600)
+endforeach()
+vesicle_cli_test(cli_plot_missing_folder
+  ARGS plot no_such_run
+  EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: run folder 'no_such_run' does not exist\n$")
+vesicle_cli_test(cli_plot_not_a_run
+  ARGS plot ${cli_data}
+  EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: '[^\n]*tests/data' holds no diagnostics\\.csv")
+vesicle_cli_test(cli_plot_label_count
+  ARGS plot tools_run --labels a b
+  EXIT 1 ONE_LINE_STDERR STDERR "--labels: 2 labels for 1 run folders"
+  FIXTURES_REQUIRED cli_tools_run)
+
+# render: every snapshot (steps 0, 2, 4) by phi and |P u|, at the requested size, not blank;
+# the phi images show both phases (phi0 = tanh(alpha x_1)).
+vesicle_cli_test(cli_render
+  STDOUT "wrote tools_render/phi_000000\\.png" "wrote tools_render/abs_Pu_000002\\.png"
+         "wrote tools_render/phi_000004\\.png" "wrote tools_render/abs_Pu_000004\\.png"
+  ARGS render tools_run --steps all --output tools_render --width 480 --height 360
+  FIXTURES_REQUIRED cli_tools_run FIXTURES_SETUP cli_tools_render)
+foreach(image phi_000000 phi_000004)
+  vesicle_cli_python_check(cli_render_${image}_png cli_tools_render
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py tools_render/${image}.png --size 480x360
+    --red-and-blue)
+endforeach()
+vesicle_cli_python_check(cli_render_abs_Pu_000004_png cli_tools_render
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py tools_render/abs_Pu_000004.png --size 480x360)
+vesicle_cli_test(cli_render_not_a_run
+  ARGS render ${cli_data}
+  EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: '[^\n]*tests/data' holds no fields\\.pvd")
+vesicle_cli_test(cli_render_unknown_step
+  ARGS render tools_run --steps 3
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "--steps '3': not a snapshot of tools_run/fields\\.pvd .*steps 0, 2, 4\\)\n$"
+  FIXTURES_REQUIRED cli_tools_run)
+
+# sweep: a 2x1 grid (Re = 3, 1; k1 = k2 = 0.1, linked keys), 2 at a time, from an empty folder;
+# then the same grid from a file, which finds both runs finished and only rewrites the tables.
+add_test(NAME cli_sweep_clean COMMAND ${CMAKE_COMMAND} -E rm -rf tools_sweep tools_sweep_fail
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_sweep_clean PROPERTIES LABELS quick FIXTURES_SETUP cli_sweep_clean)
+vesicle_cli_test(cli_sweep
+  STDOUT "2 runs \\(0 already finished\\), 2 at a time" " Re=3_k1\\+k2=0\\.1: max_steps at t = "
+         " Re=1_k1\\+k2=0\\.1: max_steps at t = " "tables in tools_sweep/sweep\\.csv"
+  ARGS sweep ${tools_example} --grid Re=3,1 --grid k1+k2=0.1 --set level=2 --set max_steps=2
+       --set output_interval=0 --jobs 2 --output tools_sweep
+  FIXTURES_REQUIRED cli_sweep_clean FIXTURES_SETUP cli_sweep)
+vesicle_cli_python_check(cli_sweep_table cli_sweep
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_table.py tools_sweep --keys Re k1+k2 --rows 2
+  --expect Re=3_k1+k2=0.1,Re=3,k1+k2=0.1,stop_reason=max_steps,steps=2,T=
+  --expect Re=1_k1+k2=0.1,Re=1,k1+k2=0.1,stop_reason=max_steps,steps=2)
+vesicle_cli_test(cli_sweep_continue
+  STDOUT "2 runs \\(2 already finished\\)" "tables in tools_sweep/sweep\\.csv"
+  ARGS sweep ${tools_example} --grid-file ${CMAKE_CURRENT_SOURCE_DIR}/sweep_grid.toml
+       --set level=2 --set max_steps=2 --set output_interval=0 --output tools_sweep
+  FIXTURES_REQUIRED cli_sweep)
+# A failing run (its mesh file does not exist) is a table row; the other run still runs.
+vesicle_cli_test(cli_sweep_failure
+  EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: 1 of 2 runs failed \\(see tools_sweep_fail/sweep\\.md\\)"
+  STDOUT " surface=file: failure: mesh_file = \"no_such_mesh\\.off\" [^\n]*: cannot open mesh file 'no_such_mesh\\.off'"
+  ARGS sweep ${tools_example} --grid surface=icosphere,file --set mesh_file=no_such_mesh.off
+       --set level=2 --set max_steps=1 --set output_interval=0 --output tools_sweep_fail
+  FIXTURES_REQUIRED cli_sweep_clean FIXTURES_SETUP cli_sweep_failure)
+vesicle_cli_python_check(cli_sweep_failure_table cli_sweep_failure
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_table.py tools_sweep_fail --keys surface --rows 2
+  --expect surface=icosphere,stop_reason=max_steps,steps=1
+  --expect surface=file,stop_reason=failure,message~no_such_mesh.off)
+vesicle_cli_test(cli_sweep_bad_grid
+  ARGS sweep --grid Re --output tools_sweep_bad
+  EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: --grid Re: expected key=value1,value2")
+vesicle_cli_test(cli_sweep_unknown_key
+  ARGS sweep --grid epss=1,2 --output tools_sweep_bad
+  EXIT 1 ONE_LINE_STDERR STDERR "unknown key 'epss' \\(did you mean 'eps'\\?\\)")
+vesicle_cli_test(cli_sweep_bad_grid_file
+  ARGS sweep --grid-file ${CMAKE_CURRENT_SOURCE_DIR}/sweep_grid_not_array.toml
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "sweep_grid_not_array\\.toml:2: key 'Re' must be a non-empty array of values")
+foreach(command sweep plot render)
+  vesicle_cli_test(cli_${command}_help ARGS ${command} --help STDOUT "Usage: .* ${command} ")
+endforeach()
+
+# ---- vesicle bench: level 2 (flow system 7 * 642 + 162 = 4656 unknowns), 2 steps ----
+vesicle_cli_test(cli_bench_json
+  ARGS bench --level 2 --steps 2 --json --csv bench.csv
+  STDOUT "^{\n.*\n}\n$" STDOUT_FILE bench.json FIXTURES_SETUP cli_bench_json)
+vesicle_cli_python_check(cli_bench_json_checks cli_bench_json
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.py bench.json bench.csv --level 2 --steps 2
+  --unknowns-flow 4656)
+
 # ---- checkpoint and restart (docs/checkpoints.md) ----
 # A run of 8 steps, and a run of 4 steps restarted to 8, give identical diagnostics (but the
 # wall times) and byte-identical snapshots.
@@ -233,8 +523,37 @@ vesicle_cli_test(cli_restart_without_checkpoint EXIT 1 ONE_LINE_STDERR
 vesicle_cli_test(cli_restart_with_config_file EXIT 1 ONE_LINE_STDERR
   STDERR "^vesicle: error: --restart continues the run in its folder with its own configuration"
   ARGS run ${PROJECT_SOURCE_DIR}/examples/paper/phi0_Re3_k0.02.toml --restart ${cli_data})
-# SIGKILL during steps and output; restart from the last checkpoint; damaged checkpoints.
+# A step that keeps failing (every moved mesh is below min_angle_limit): retried with half the
+# step, then the run stops with the reason in summary.json and on stderr, exit status 1.
+vesicle_cli_test(cli_run_failure_is_reported EXIT 1
+  STDERR "vesicle: step 1 \\(t = 0\\.001\\): mesh quality collapsed, min angle [0-9.]+ deg < min_angle_limit 60 deg; retrying with tau = 0\\.0005"
+         "vesicle: error: run failed: step 1 \\(t = 0\\.0005\\): mesh quality collapsed[^\n]*checkpoint of the last good step \\(0\\) are in 'run_failure'"
+  ARGS run --output run_failure --overwrite --quiet --set level=2 --set min_angle_limit=60
+       --set max_retries=1
+  FIXTURES_SETUP cli_run_failure)
+vesicle_cli_python_check(cli_run_failure_summary cli_run_failure -c
+  "import json; s = json.load(open('run_failure/summary.json')); assert s['stop_reason'] == 'failure' and s['failed_step'] == 1 and s['failed_t'] == 0.0005 and s['retried_steps'] == 1 and 'mesh quality collapsed' in s['message'], s")
+# SIGKILL during steps and output; restart from the last checkpoint; SIGINT; damaged checkpoints.
 add_test(NAME cli_kill_and_restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_restart.py
                  $<TARGET_FILE:vesicle> ${cli_work_dir})
 set_tests_properties(cli_kill_and_restart PROPERTIES LABELS quick)
+
+# ---- vesicle convergence: a tiny study (levels 0, 1 against 2, eps = 0.3: 4 CPU seconds), its
+# files and plot ----
+vesicle_cli_test(cli_convergence_tiny
+  STDOUT "levels 0-1 against level 2" "reference level 2: 64 steps" "results in conv_tiny"
+  ARGS convergence --levels 0-1 --reference-level 2 --t-end 0.002 --output conv_tiny --overwrite
+       --set eps=0.3 --set beta=4
+  FIXTURES_SETUP cli_convergence_tiny)
+vesicle_cli_python_check(cli_convergence_tiny_files cli_convergence_tiny
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_convergence_output.py conv_tiny 0 1)
+vesicle_cli_test(cli_convergence_reference_not_finer EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: convergence study: the reference level 2 must be finer than level 2"
+  ARGS convergence --levels 1-2 --reference-level 2 --output conv_bad)
+vesicle_cli_test(cli_convergence_bad_levels EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --levels '3-1': expected FIRST-LAST"
+  ARGS convergence --levels 3-1 --output conv_bad)
+vesicle_cli_test(cli_convergence_help
+  ARGS convergence --help
+  STDOUT "Usage: .* convergence " "--levels" "--reference-level" "--t-end" "--tau-ratio")

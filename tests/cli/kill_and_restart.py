@@ -12,7 +12,8 @@ Usage: kill_and_restart.py VESICLE WORK_DIR
    complete rows (except possibly a last line without its newline, which readers drop).
 3. The last killed run is restarted with `vesicle run --restart` and must equal the reference
    bitwise (compare_runs.py).
-4. A damaged newest checkpoint is reported and the older one used; with both damaged the
+4. SIGINT stops after the current step with a checkpoint of it, summary.json and exit 130.
+5. A damaged newest checkpoint is reported and the older one used; with both damaged the
    restart fails with a one-line error naming the folder.
 """
 import json
@@ -99,6 +100,22 @@ if p.returncode != 0:
     fail(f"restart failed: {p.stderr}")
 subprocess.run([sys.executable, os.path.join(here, "compare_runs.py"), reference, killed],
                check=True)
+
+# SIGINT: the current step is finished, a checkpoint and the summary are written, exit 130.
+interrupted = os.path.join(work, "kill_interrupted")
+shutil.rmtree(interrupted, ignore_errors=True)
+p = subprocess.Popen([vesicle, "run", "--output", interrupted, *settings],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+while not os.path.exists(os.path.join(interrupted, "fields_000003.vtu")):
+    time.sleep(0.002)
+p.send_signal(signal.SIGINT)
+_, stderr = p.communicate()
+summary = json.load(open(os.path.join(interrupted, "summary.json")))
+saved = sorted(os.listdir(os.path.join(interrupted, "checkpoints")))
+if p.returncode != 130 or summary["stop_reason"] != "interrupted" or \
+        saved[-1] != f"checkpoint_{summary['steps']:06d}.vckp":
+    fail(f"SIGINT: exit {p.returncode}, summary {summary}, checkpoints {saved}, {stderr}")
+check_readable(interrupted)
 
 # Damaged checkpoints.
 damaged = os.path.join(work, "kill_damaged")

@@ -201,6 +201,19 @@ TEST(BadMesh, MissingFile) {
             "cannot open mesh file '/no/such/dir/sphere.msh': No such file or directory");
 }
 
+TEST(BadMesh, EmptyFile) {
+  const std::string path = bad_file("empty.off");
+  const std::string message = read_error(path);
+  expect_one_line_about(message, path + ":");
+  EXPECT_THAT(message, AllOf(HasSubstr("unexpected end of file"), HasSubstr("expected the OFF header")));
+}
+
+TEST(BadMesh, DirectoryInsteadOfAFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "vesicle_a_folder.off";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(read_error(dir.string()), "cannot open mesh file '" + dir.string() + "': Is a directory");
+}
+
 TEST(BadMesh, UnknownExtension) {
   const std::string message = read_error("sphere.stl");
   expect_one_line_about(message, "sphere.stl: unknown mesh file extension '.stl'");

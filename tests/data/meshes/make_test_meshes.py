@@ -271,6 +271,7 @@ def write_bad():
         off(ov + [(2, 2, 2)], ot))
     bad("nan_coordinate.obj", "vertex 3 (line 3) has y = nan",
         obj(ov, ot).replace("v 0.0 1.0 0.0", "v 0.0 nan 0.0", 1))
+    bad("empty.off", "an empty file (zero bytes)", "")
     bad("malformed_number.off", "line 6: y coordinate of vertex 3 is '1.O' (letter O)",
         off(ov, ot).replace("0.0 -1.0 0.0", "0.0 1.O 0.0", 1))
     lines = msh22(ov, ot).split("\n")
