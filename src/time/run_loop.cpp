@@ -74,6 +74,7 @@ RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
   // Steps end at t_end up to round-off of the accumulated time.
   const Real t_stop = criteria.t_end - 1e-9 * controller.settings().tau;
   CheckpointWriter* checkpoints = hooks.checkpoints;
+  Index checkpointed_step = -1;  // the stop needs no second checkpoint of the same step
   while (true) {
     if (hooks.interrupt && hooks.interrupt->load()) {
       result.reason = StopReason::interrupted;
@@ -105,11 +106,14 @@ RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
     if (checkpoints && checkpoints->interval() > 0 &&
         simulation.step_count() % checkpoints->interval() == 0) {
       checkpoints->write(simulation, controller);
+      checkpointed_step = simulation.step_count();
       simulation.refresh_solvers();
     }
   }
   if (simulation.step_count() > 0) output.record_fields_if_missing(simulation);
-  if (checkpoints) checkpoints->write(simulation, controller);
+  if (checkpoints && simulation.step_count() != checkpointed_step) {
+    checkpoints->write(simulation, controller);
+  }
   result.wall_seconds =
       std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
   return result;
