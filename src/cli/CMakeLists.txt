@@ -12,7 +12,8 @@ add_executable(vesicle
   sweep_command.cpp
   child_process.cpp
   convergence_command.cpp
+  critical_times_command.cpp
 )
 target_link_libraries(vesicle PRIVATE vesicle_analysis vesicle_time vesicle_models vesicle_io CLI11::CLI11 nlohmann_json::nlohmann_json)
-# plot and render run the Python scripts of the source tree (tools/python).
+# plot, render and critical-times run the Python scripts of the source tree (tools/python).
 target_compile_definitions(vesicle PRIVATE VESICLE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/tools/python")

@@ -5,6 +5,7 @@
 #include "cli/bench_command.hpp"
 #include "cli/config_command.hpp"
 #include "cli/convergence_command.hpp"
+#include "cli/critical_times_command.hpp"
 #include "cli/mesh_command.hpp"
 #include "cli/plot_command.hpp"
 #include "cli/render_command.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   vesicle::cli::add_render_command(app);
   vesicle::cli::add_bench_command(app);
   vesicle::cli::add_convergence_command(app);
+  vesicle::cli::add_critical_times_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

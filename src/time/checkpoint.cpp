@@ -63,6 +63,7 @@ Checkpoint read_checkpoint(const fs::path& path) {
   c.controller.tau = file.real("controller_tau");
   c.controller.previous_tau = file.real("controller_previous_tau");
   c.controller.previous_dphi = file.reals("controller_previous_dphi", -1, 1);
+  c.controller.previous_du = file.reals("controller_previous_du", -1, 1);
   return c;
 }
 
@@ -135,6 +136,7 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_reals("controller_tau", Eigen::MatrixXd::Constant(1, 1, c.tau));
   file.set_reals("controller_previous_tau", Eigen::MatrixXd::Constant(1, 1, c.previous_tau));
   file.set_reals("controller_previous_dphi", c.previous_dphi);
+  file.set_reals("controller_previous_du", c.previous_du);
   const fs::path path =
       directory_ / "checkpoints" / fmt::format("checkpoint_{:06d}.vckp", s.step);
   file.write(path);

@@ -24,10 +24,20 @@ TimeStepController::TimeStepController(TimeStepSettings settings) : settings_(se
   state_.tau = s.tau;
 }
 
+namespace {
+/// |d_n - r d_{n-1}|_inf; 0 when there is no previous increment of the same size (a field the
+/// model does not evolve).
+Real extrapolation_defect(const VecX& d, const VecX& previous, Real r) {
+  if (d.size() == 0 || previous.size() != d.size()) return 0;
+  return (d - r * previous).lpNorm<Eigen::Infinity>();
+}
+}  // namespace
+
 TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& before,
                                                       const SurfaceFields& after, Real tau) {
   const TimeStepSettings& s = settings_;
   const VecX dphi = after.phi - before.phi;
+  const VecX du = after.u - before.u;
   Verdict verdict;
   if (!s.adaptive) {
     state_.tau = s.tau;
@@ -35,12 +45,10 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
     state_.tau = tau;  // nothing to extrapolate from yet
   } else {
     const Real r = tau / state_.previous_tau;
-    Real change = (dphi - r * state_.previous_dphi).lpNorm<Eigen::Infinity>();
-    const VecX& Y = after.Y;
-    if (Y.size() > 0 && before.Y.size() == Y.size()) {
-      change = std::max(change, (Y - r * before.Y).lpNorm<Eigen::Infinity>());
-    }
-    verdict.error = tau / (tau + state_.previous_tau) * change;
+    const Real defect = std::max({extrapolation_defect(dphi, state_.previous_dphi, r),
+                                  extrapolation_defect(du, state_.previous_du, r),
+                                  extrapolation_defect(after.Y, before.Y, r)});
+    verdict.error = tau / (tau + state_.previous_tau) * defect;
     verdict.accepted = verdict.error <= s.tolerance || tau <= s.tau_min * (1 + 1e-12);
     const Real factor =
         verdict.error > 0 ? s.safety * std::sqrt(s.tolerance / verdict.error) : s.max_growth;
@@ -50,6 +58,7 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
   if (verdict.accepted) {
     state_.previous_tau = tau;
     state_.previous_dphi = dphi;
+    state_.previous_du = du;
   }
   return verdict;
 }

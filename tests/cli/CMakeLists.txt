@@ -473,6 +473,25 @@ vesicle_cli_python_check(cli_sweep_failure_table cli_sweep_failure
   ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_table.py tools_sweep_fail --keys surface --rows 2
   --expect surface=icosphere,stop_reason=max_steps,steps=1
   --expect surface=file,stop_reason=failure,message~no_such_mesh.off)
+# critical-times: synthetic runs with known crossings (make_critical_times_runs.py): T(K0) is
+# the first time min K < K0, inf after equilibrium; an unfinished run is open (no CSV row).
+add_test(NAME cli_critical_times_runs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_critical_times_runs.py
+                 critical_times_runs
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_critical_times_runs PROPERTIES LABELS quick
+                     FIXTURES_SETUP cli_critical_times_runs)
+vesicle_cli_test(cli_critical_times
+  STDOUT "\\| 3 \\| 0\\.02 \\| -10 \\| 3 \\| 3 \\|" "\\| 1 \\| 0\\.02/0\\.5 \\| -5 \\| > 1 \\(running\\)"
+  ARGS critical-times critical_times_runs --K0 -5,-10,-20 --output critical_times.csv
+  FIXTURES_REQUIRED cli_critical_times_runs FIXTURES_SETUP cli_critical_times)
+vesicle_cli_python_check(cli_critical_times_csv cli_critical_times
+  ${CMAKE_CURRENT_SOURCE_DIR}/make_critical_times_runs.py --check critical_times.csv)
+vesicle_cli_test(cli_critical_times_positive_K0
+  ARGS critical-times critical_times_runs --K0 5
+  EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: --K0 '5': every threshold must be < 0"
+  FIXTURES_REQUIRED cli_critical_times_runs)
+
 vesicle_cli_test(cli_sweep_bad_grid
   ARGS sweep --grid Re --output tools_sweep_bad
   EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: --grid Re: expected key=value1,value2")

@@ -104,6 +104,19 @@ TEST(TimeStepController, NodeMotionCountsLikePhi) {
   EXPECT_NEAR(c.judge(f1, f2, 0.01).error, 1e-3, 1e-15);  // ... estimate b tau^2
 }
 
+// The velocity carries memory through inertia: its error counts even where phi and X are still
+// (without it, long steps damped E_K by 20 % against a small fixed step, docs/benchmarks.md).
+TEST(TimeStepController, VelocityCountsLikePhi) {
+  TimeStepController c(adaptive(0.01, 1.0));
+  SurfaceFields f[3];
+  for (int n = 0; n < 3; ++n) {
+    f[n].phi = VecX::Zero(2);
+    f[n].u = VecX::Constant(6, 5.0 * (n * 0.01) * (n * 0.01));  // u = b t^2, b = 5
+  }
+  c.judge(f[0], f[1], 0.01);
+  EXPECT_NEAR(c.judge(f[1], f[2], 0.01).error, 5.0 * 0.01 * 0.01, 1e-15);
+}
+
 TEST(TimeStepController, InconsistentSettingsAreRefused) {
   TimeStepSettings s = adaptive(1e-3, 1e-3);
   s.tau_max = 1e-4;
