@@ -49,8 +49,13 @@ SimulationOutput SimulationOutput::resume(std::filesystem::path directory, int o
       std::filesystem::remove(entry.path());
     }
   }
-  return SimulationOutput(std::move(directory), output_interval, std::move(diagnostics),
+  const bool has_this_step = !pvd.entries().empty() &&
+                            pvd.entries().back().file == fmt::format("fields_{:06d}.vtu", step);
+  SimulationOutput output(std::move(directory), output_interval, std::move(diagnostics),
                           std::move(pvd));
+  // A run stopped at this step wrote its snapshot already: the restart must not add it again.
+  if (has_this_step) output.last_field_step_ = step;
+  return output;
 }
 
 void SimulationOutput::record(const Simulation& simulation) {

@@ -109,6 +109,25 @@ TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
             testing::read_file(part / "fields_000006.vtu"));
 }
 
+// A run stopped between output steps writes the stop's snapshot; a restart from the stop's
+// checkpoint that stops again at once (or goes on) must not list that snapshot twice.
+TEST_F(CheckpointTest, RestartAtTheStopSnapshotDoesNotWriteItAgain) {
+  Simulation a(make_icosphere(1), settings());
+  TimeStepController ca(adaptive());
+  run(a, ca, folder_, 3, true);
+  const auto snapshots = [this] {
+    return PvdWriter::reopen(folder_ / "fields.pvd").entries().size();
+  };
+  ASSERT_EQ(snapshots(), 4u);  // steps 0 to 3
+  for (const Index max_steps : {3, 4}) {
+    Simulation b(make_icosphere(1), settings());
+    b.restore(read_checkpoint(list_checkpoints(folder_).front()).state);
+    TimeStepController cb(adaptive());
+    EXPECT_NO_THROW(run(b, cb, folder_, max_steps, false));
+    EXPECT_EQ(snapshots(), static_cast<std::size_t>(max_steps) + 1);
+  }
+}
+
 TEST_F(CheckpointTest, CheckpointOfAnotherMeshIsRefused) {
   Simulation a(make_icosphere(1), settings());
   TimeStepController ca(adaptive());
