@@ -45,9 +45,8 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
     state_.tau = tau;  // nothing to extrapolate from yet
   } else {
     const Real r = tau / state_.previous_tau;
-    const Real defect = std::max({extrapolation_defect(dphi, state_.previous_dphi, r),
-                                  extrapolation_defect(du, state_.previous_du, r),
-                                  extrapolation_defect(after.Y, before.Y, r)});
+    const Real defect = std::max(extrapolation_defect(dphi, state_.previous_dphi, r),
+                                 extrapolation_defect(du, state_.previous_du, r));
     verdict.error = tau / (tau + state_.previous_tau) * defect;
     verdict.accepted = verdict.error <= s.tolerance || tau <= s.tau_min * (1 + 1e-12);
     const Real factor =

@@ -8,7 +8,7 @@ namespace vesicle {
 struct TimeStepSettings {
   bool adaptive = false;
   Real tau = 1e-3;          ///< the fixed step; the first step when adaptive
-  Real tolerance = 1e-3;    ///< adaptive: allowed local error per step (max norm of phi, u, X)
+  Real tolerance = 1e-3;    ///< adaptive: allowed local error per step (max norm of phi and u)
   Real tau_min = 1e-7;      ///< adaptive: smallest step; also the floor of failure retries
   Real tau_max = 1e-1;      ///< adaptive: largest step
   Real max_growth = 2;      ///< adaptive: tau grows by at most this factor per step
@@ -27,11 +27,13 @@ struct TimeStepControllerState {
 };
 
 /// Estimates the local error of the first-order scheme by comparing each step's increments of
-/// phi, of the velocity u and of the nodes X (Y^n) with the linear extrapolation of the previous
-/// increments (u matters on its own: with inertia it carries memory from step to step):
-///   e = tau_n / (tau_n + tau_{n-1}) * max over x in {phi, u, X} of |dx_n - r dx_{n-1}|_inf,
+/// phi and of the velocity u with the linear extrapolation of the previous increments:
+///   e = tau_n / (tau_n + tau_{n-1}) * max over x in {phi, u} of |dx_n - r dx_{n-1}|_inf,
 /// r = tau_n / tau_{n-1} (the Milne estimate of backward Euler with a linear predictor, e ~
-/// tau^2 x''/2). The step is rejected if e > tolerance; the next tau is
+/// tau^2 x''/2). u matters on its own: with inertia it carries memory from step to step. The
+/// node update Y^n does not enter: its tangential part is the mesh redistribution of the BGN
+/// equations, which does not scale with tau (an estimate including it drove tau to tau_min in a
+/// run), and its normal part is tau u.nu. The step is rejected if e > tolerance; the next tau is
 ///   tau * clamp(safety * sqrt(tolerance / e), max_shrink, max_growth), within [tau_min, tau_max].
 class TimeStepController {
  public:

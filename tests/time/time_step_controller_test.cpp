@@ -93,15 +93,17 @@ TEST(TimeStepController, BoundsHoldAndStepAtTauMinIsAccepted) {
   EXPECT_EQ(c.retry_tau(1e-3), 0.0);  // below tau_min: give up
 }
 
-TEST(TimeStepController, NodeMotionCountsLikePhi) {
+// The node update is left out: its tangential part (mesh redistribution) does not scale with
+// tau, and at tau_min it kept the estimate above the tolerance.
+TEST(TimeStepController, NodeMotionDoesNotCount) {
   TimeStepController c(adaptive(0.01, 1.0));
   SurfaceFields f0, f1, f2;
   f0.phi = f1.phi = f2.phi = VecX::Zero(2);
   f0.Y = VecX::Zero(6);
-  f1.Y = VecX::Constant(6, 1e-3);  // X = b t^2 with b tau^2 = 1e-3 ...
+  f1.Y = VecX::Constant(6, 1e-3);
   f2.Y = VecX::Constant(6, 3e-3);
   c.judge(f0, f1, 0.01);
-  EXPECT_NEAR(c.judge(f1, f2, 0.01).error, 1e-3, 1e-15);  // ... estimate b tau^2
+  EXPECT_EQ(c.judge(f1, f2, 0.01).error, 0.0);
 }
 
 // The velocity carries memory through inertia: its error counts even where phi and X are still
