@@ -2,7 +2,7 @@
 drops below K0 (the stop criterion of `vesicle run`, MODEL.md 5), read from each run's
 diagnostics.csv. A run stopped at its own K0 gives T for every K0 at or above it: the trajectory
 up to that time does not depend on K0. T is `inf` when the run reached equilibrium or t_max
-before. Other stops (max_steps, end_time, interrupted, failure) and runs still going leave T
+(stop_reason end_time with t_end = 0) before. Other stops (max_steps, end_time, interrupted, failure) and runs still going leave T
 open: the Markdown table shows "> t" and the CSV has no row for them.
 
 Usage: critical_times.py DIR... --K0 -5,-10,-20 [--output critical_times.csv]
@@ -15,7 +15,6 @@ import tomllib
 
 import vesicle_files as vf
 
-CLOSED_WITHOUT_CROSSING = ("equilibrium", "t_max")
 
 
 def run_folders(paths):
@@ -43,7 +42,7 @@ def read_parameters(folder):
             config = tomllib.load(f)
     except (OSError, tomllib.TOMLDecodeError) as e:
         vf.fail(f"{path}: not a readable configuration: {e}")
-    missing = [k for k in ("Re", "k1", "k2", "level", "K0") if k not in config]
+    missing = [k for k in ("Re", "k1", "k2", "level", "K0", "t_end") if k not in config]
     if missing:
         vf.fail(f"{path}: no {', '.join(missing)}")
     return config
@@ -85,13 +84,15 @@ def main():
         re_, level = config["Re"], config["level"]
         kappa = kappa_of(config["k1"], config["k2"])
         reason = summary.get("stop_reason", "running")
+        # t_end = 0 runs to the critical time, equilibrium or t_max (reported as end_time).
+        closed = reason == "equilibrium" or (reason == "end_time" and config["t_end"] == 0)
         d = vf.read_diagnostics(folder, ["t", "K_min"])
         t, K_min = d["t"], d["K_min"]
         for K0 in thresholds:
             below = (K_min < K0).nonzero()[0]
             if len(below):
                 T = f"{t[below[0]]:.6g}"
-            elif reason in CLOSED_WITHOUT_CROSSING:
+            elif closed:
                 T = "inf"
             else:
                 T = None
