@@ -16,6 +16,9 @@ std::filesystem::path ensure_directory(const std::filesystem::path& directory) {
   VESICLE_CHECK(!ec, "cannot create output folder '" << directory.string() << "': " << ec.message());
   return directory;
 }
+
+/// The VTU file of a step's snapshot, as listed in fields.pvd.
+std::string snapshot_name(Index step) { return fmt::format("fields_{:06d}.vtu", step); }
 }  // namespace
 
 SimulationOutput::SimulationOutput(std::filesystem::path directory, int output_interval)
@@ -50,7 +53,7 @@ SimulationOutput SimulationOutput::resume(std::filesystem::path directory, int o
     }
   }
   const bool has_this_step = !pvd.entries().empty() &&
-                            pvd.entries().back().file == fmt::format("fields_{:06d}.vtu", step);
+                            pvd.entries().back().file == snapshot_name(step);
   SimulationOutput output(std::move(directory), output_interval, std::move(diagnostics),
                           std::move(pvd));
   // A run stopped at this step wrote its snapshot already: the restart must not add it again.
@@ -70,7 +73,7 @@ void SimulationOutput::record_fields_if_missing(const Simulation& simulation) {
 }
 
 void SimulationOutput::write_fields(const Simulation& simulation) {
-  const std::string name = fmt::format("fields_{:06d}.vtu", simulation.step_count());
+  const std::string name = snapshot_name(simulation.step_count());
   write_simulation_vtu(directory_ / name, simulation);
   pvd_.add(simulation.time(), name);
   last_field_step_ = simulation.step_count();
