@@ -17,6 +17,7 @@
 #include "common/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config/config_reader.hpp"
+#include "io/config/config_value.hpp"
 #include "io/config/config_writer.hpp"
 #include "time/checkpoint.hpp"
 
@@ -132,10 +133,16 @@ Config restart_config(const Checkpoint& checkpoint, const fs::path& path,
     key.erase(0, key.find_first_not_of(" \t"));
     key.erase(key.find_last_not_of(" \t") + 1);
     if (!restart_keys().count(key)) {
+      // An override that repeats the run's own value changes nothing (vesicle sweep passes
+      // its grid values again when it continues a run).
+      Config changed = config;
+      apply_override(changed, assignment);
+      if (changed.value(key) == config.value(key)) continue;
       std::string allowed;
       for (const std::string& k : restart_keys()) allowed += (allowed.empty() ? "" : ", ") + k;
-      VESICLE_THROW("--set " << assignment << ": '" << key
-                             << "' cannot change on restart (it would change the physics or the "
+      VESICLE_THROW("--set " << assignment << ": '" << key << "' is "
+                             << format_value(config.value(key)) << " in the checkpoint and"
+                             << " cannot change on restart (it would change the physics or the "
                                 "discretization of the run; start a new run instead); a restart "
                                 "may change "
                              << allowed);

@@ -431,16 +431,20 @@ void sweep(const SweepOptions& options) {
         const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
         VESICLE_CHECK(log_fd >= 0,
                       "cannot create '" << log.string() << "': " << std::strerror(errno));
-        // An interrupted or killed run continues from its checkpoint; others start afresh.
+        // An interrupted or killed run continues from its checkpoint, with the sweep's
+        // overrides (a restart may change its stopping and output keys, no others); others
+        // start afresh.
         std::vector<std::string> argv = {self, "run"};
-        if (!list_checkpoints(run.dir).empty()) {
-          argv.insert(argv.end(), {"--restart", run.dir.string(), "--quiet"});
-        } else {
-          if (!options.config_file.empty()) argv.push_back(options.config_file);
-          for (const std::string& o : run_overrides(options, axes, run))
-            argv.insert(argv.end(), {"--set", o});
-          argv.insert(argv.end(), {"--output", run.dir.string(), "--quiet", "--overwrite"});
+        const bool restart = !list_checkpoints(run.dir).empty();
+        if (restart) {
+          argv.insert(argv.end(), {"--restart", run.dir.string()});
+        } else if (!options.config_file.empty()) {
+          argv.push_back(options.config_file);
         }
+        for (const std::string& o : run_overrides(options, axes, run))
+          argv.insert(argv.end(), {"--set", o});
+        if (!restart) argv.insert(argv.end(), {"--output", run.dir.string(), "--overwrite"});
+        argv.push_back("--quiet");
         pid_t pid = 0;
         try {
           pid = spawn_process(argv, log_fd, log_fd, environment);

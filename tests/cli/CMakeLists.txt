@@ -445,6 +445,7 @@ vesicle_cli_test(cli_render_unknown_step
 # sweep: a 2x1 grid (Re = 3, 1; k1 = k2 = 0.1, linked keys), 2 at a time, from an empty folder;
 # then the same grid from a file, which finds both runs finished and only rewrites the tables.
 add_test(NAME cli_sweep_clean COMMAND ${CMAKE_COMMAND} -E rm -rf tools_sweep tools_sweep_fail
+                                      tools_sweep_restart
          WORKING_DIRECTORY ${cli_work_dir})
 set_tests_properties(cli_sweep_clean PROPERTIES LABELS quick FIXTURES_SETUP cli_sweep_clean)
 vesicle_cli_test(cli_sweep
@@ -462,6 +463,23 @@ vesicle_cli_test(cli_sweep_continue
   ARGS sweep ${tools_example} --grid-file ${CMAKE_CURRENT_SOURCE_DIR}/sweep_grid.toml
        --set level=2 --set max_steps=2 --set output_interval=0 --output tools_sweep
   FIXTURES_REQUIRED cli_sweep)
+# An interrupted run of a sweep continues from its checkpoint with the sweep's overrides: the
+# grid value and level repeat the run's own (accepted), max_steps = 4 moves its stop.
+vesicle_cli_test(cli_sweep_restart_first_part
+  ARGS run ${tools_example} --output tools_sweep_restart/Re=3 --overwrite --quiet --set Re=3
+       --set level=2 --set max_steps=2 --set checkpoint_interval=1 --set output_interval=0
+  FIXTURES_REQUIRED cli_sweep_clean FIXTURES_SETUP cli_sweep_restart_first_part)
+vesicle_cli_python_check(cli_sweep_restart_mark_interrupted cli_sweep_restart_first_part -c
+  "import json\np = 'tools_sweep_restart/Re=3/summary.json'\ns = json.load(open(p))\ns['stop_reason'] = 'interrupted'\njson.dump(s, open(p, 'w'))")
+set_tests_properties(cli_sweep_restart_mark_interrupted PROPERTIES
+                     FIXTURES_SETUP cli_sweep_restart_interrupted)
+vesicle_cli_test(cli_sweep_restart
+  STDOUT "1 runs \\(0 already finished\\)" " Re=3: max_steps at t = 0\\.004 "
+  ARGS sweep ${tools_example} --grid Re=3 --set level=2 --set max_steps=4 --set output_interval=0
+       --output tools_sweep_restart
+  FIXTURES_REQUIRED cli_sweep_restart_interrupted FIXTURES_SETUP cli_sweep_restart)
+vesicle_cli_python_check(cli_sweep_restart_continued cli_sweep_restart -c
+  "import json\ns = json.load(open('tools_sweep_restart/Re=3/summary.json'))\nassert s['steps'] == 4 and s['restarted_at_step'] == 2, s\nassert len(open('tools_sweep_restart/Re=3/diagnostics.csv').readlines()) == 6")
 # A failing run (its mesh file does not exist) is a table row; the other run still runs.
 vesicle_cli_test(cli_sweep_failure
   EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: 1 of 2 runs failed \\(see tools_sweep_fail/sweep\\.md\\)"
@@ -524,9 +542,11 @@ vesicle_cli_test(cli_restart_reference ARGS run --output restart_full ${restart_
 vesicle_cli_test(cli_restart_first_half ARGS run --output restart_half ${restart_settings}
   --set max_steps=4 FIXTURES_SETUP cli_restart_half)
 vesicle_cli_test(cli_restart_refuses_physics_key EXIT 1 ONE_LINE_STDERR
-  STDERR "^vesicle: error: --set eps=0\\.1: 'eps' cannot change on restart"
+  STDERR "^vesicle: error: --set eps=0\\.1: 'eps' is 0\\.02 in the checkpoint and cannot change on restart"
   ARGS run --restart restart_half --set eps=0.1 FIXTURES_REQUIRED cli_restart_half)
+# level = 2 repeats the run's own value: accepted.
 vesicle_cli_test(cli_restart_second_half ARGS run --restart restart_half --set max_steps=8
+  --set level=2
   STDOUT "restarting from restart_half/checkpoints/checkpoint_000004\\.vckp"
          "continuing at step 4" "stopped: max_steps at t = 0\\.008 after 8 steps"
   FIXTURES_REQUIRED cli_restart_half FIXTURES_SETUP cli_restart_continued)
@@ -551,7 +571,7 @@ vesicle_cli_test(cli_run_failure_is_reported EXIT 1
        --set max_retries=1
   FIXTURES_SETUP cli_run_failure)
 vesicle_cli_python_check(cli_run_failure_summary cli_run_failure -c
-  "import json; s = json.load(open('run_failure/summary.json')); assert s['stop_reason'] == 'failure' and s['failed_step'] == 1 and s['failed_t'] == 0.0005 and s['retried_steps'] == 1 and 'mesh quality collapsed' in s['message'], s")
+  "import json\ns = json.load(open('run_failure/summary.json'))\nassert s['stop_reason'] == 'failure' and s['failed_step'] == 1 and s['failed_t'] == 0.0005 and s['retried_steps'] == 1 and 'mesh quality collapsed' in s['message'], s")
 # SIGKILL during steps and output; restart from the last checkpoint; SIGINT; damaged checkpoints.
 add_test(NAME cli_kill_and_restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_restart.py
