@@ -177,7 +177,7 @@ void run(const RunOptions& options) {
   write_file_atomically(dir / "config.toml", config_text);
 
   SimulationSetup setup = make_simulation_setup(config);
-  const auto wall_start = std::chrono::steady_clock::now();
+  const Clock::time_point wall_start = Clock::now();
   Simulation simulation(std::move(setup.surface), setup.settings);
   TimeStepController controller(setup.time_step);
   if (!options.quiet) {
@@ -207,7 +207,8 @@ void run(const RunOptions& options) {
     output.emplace(dir, setup.output_interval);
     output->record(simulation);
   }
-  CheckpointWriter checkpoints(dir, config_text, setup.checkpoint_interval);
+  CheckpointWriter checkpoints(dir, config_text, setup.checkpoint_interval, wall_start,
+                               checkpoint ? checkpoint->wall_s : 0);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -231,7 +232,7 @@ void run(const RunOptions& options) {
       {"T", result.T ? nlohmann::json(*result.T) : nlohmann::json(nullptr)},
       {"t", simulation.time()},
       {"steps", simulation.step_count()},
-      {"wall_s", std::chrono::duration<Real>(std::chrono::steady_clock::now() - wall_start).count()},
+      {"wall_s", checkpoints.wall_s()},
       {"energies", {{"E_K", d.E_K}, {"E_GL", d.E_GL}, {"E_H", d.E_H}, {"E_total", d.E_total}}},
       {"area", d.area},
       {"volume", d.volume},
@@ -242,7 +243,10 @@ void run(const RunOptions& options) {
       {"pre_relaxation_solves", simulation.relaxation_iterations()},
       {"version", version},
       {"parameters", config_json(config)}};
-  if (checkpoint) summary["restarted_at_step"] = checkpoint->state.step;
+  if (checkpoint) {
+    summary["restarted_at_step"] = checkpoint->state.step;
+    summary["wall_s_this_process"] = seconds_since(wall_start);
+  }
   if (result.reason == StopReason::failure) {
     summary["message"] = result.message;
     summary["failed_step"] = result.failed_step;

@@ -46,7 +46,7 @@ InitialPhase initial_phase(const std::string& name) {
 }  // namespace
 
 SimulationSetup make_simulation_setup(const Config& c) {
-  SimulationSetup setup{make_surface(c)};
+  SimulationSetup setup{make_surface(c), {}, {}, {}};
   setup.output_interval = static_cast<int>(c.get_int("output_interval"));
   ModelParameters& m = setup.settings.model;
   m.eps = c.get_real("eps");

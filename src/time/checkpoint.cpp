@@ -64,6 +64,7 @@ Checkpoint read_checkpoint(const fs::path& path) {
   c.controller.previous_tau = file.real("controller_previous_tau");
   c.controller.previous_dphi = file.reals("controller_previous_dphi", -1, 1);
   c.controller.previous_du = file.reals("controller_previous_du", -1, 1);
+  if (file.has("wall_s")) c.wall_s = file.real("wall_s");
   return c;
 }
 
@@ -98,9 +99,9 @@ std::vector<fs::path> list_checkpoints(const fs::path& run_directory) {
 }
 
 CheckpointWriter::CheckpointWriter(fs::path run_directory, std::string config, int interval,
-                                   int keep)
+                                   Clock::time_point start, Real wall_s_before, int keep)
     : directory_(std::move(run_directory)), config_(std::move(config)), interval_(interval),
-      keep_(keep) {
+      start_(start), wall_s_before_(wall_s_before), keep_(keep) {
   VESICLE_CHECK(keep_ >= 1, "must keep at least one checkpoint");
   std::error_code ec;
   fs::create_directories(directory_ / "checkpoints", ec);
@@ -137,6 +138,7 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_reals("controller_previous_tau", Eigen::MatrixXd::Constant(1, 1, c.previous_tau));
   file.set_reals("controller_previous_dphi", c.previous_dphi);
   file.set_reals("controller_previous_du", c.previous_du);
+  file.set_reals("wall_s", Eigen::MatrixXd::Constant(1, 1, wall_s()));
   const fs::path path =
       directory_ / "checkpoints" / fmt::format("checkpoint_{:06d}.vckp", s.step);
   file.write(path);

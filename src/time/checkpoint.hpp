@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/stopwatch.hpp"
 #include "time/simulation.hpp"
 #include "time/time_step_controller.hpp"
 
@@ -16,6 +17,9 @@ struct Checkpoint {
   std::string config;   ///< the resolved configuration of the run (TOML)
   std::string version;  ///< of the vesicle that wrote it
   std::vector<std::int64_t> triangles;  ///< vertex triangles, 3 per triangle (the mesh check)
+  /// Wall time of the run up to this checkpoint, summed over the processes that continued it
+  /// (0 in checkpoints written before vesicle recorded it).
+  Real wall_s = 0;
 };
 
 /// Reads and verifies a checkpoint file (format version, size, checksum, every record's size);
@@ -32,8 +36,12 @@ std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path&
 class CheckpointWriter {
  public:
   /// interval: write every that many steps (besides the stop); 0 = only at the stop.
+  /// The recorded wall time is `wall_s_before` (of the processes before a restart) plus the
+  /// time since `start`.
   CheckpointWriter(std::filesystem::path run_directory, std::string config, int interval,
-                   int keep = 2);
+                   Clock::time_point start = Clock::now(), Real wall_s_before = 0, int keep = 2);
+  /// The run's wall time so far, as a checkpoint written now records it.
+  Real wall_s() const { return wall_s_before_ + seconds_since(start_); }
   int interval() const { return interval_; }
   /// Writes the checkpoint of the simulation's current step (atomically: a kill leaves the
   /// previous checkpoints intact), then removes all but the newest `keep`.
@@ -43,6 +51,8 @@ class CheckpointWriter {
   std::filesystem::path directory_;
   std::string config_;
   int interval_;
+  Clock::time_point start_;
+  Real wall_s_before_;
   int keep_;
 };
 

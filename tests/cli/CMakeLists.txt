@@ -552,6 +552,9 @@ vesicle_cli_test(cli_restart_second_half ARGS run --restart restart_half --set m
   FIXTURES_REQUIRED cli_restart_half FIXTURES_SETUP cli_restart_continued)
 set_tests_properties(cli_restart_refuses_physics_key PROPERTIES DEPENDS cli_restart_first_half)
 set_tests_properties(cli_restart_second_half PROPERTIES DEPENDS cli_restart_refuses_physics_key)
+# summary.json's wall time adds the first process's (from the checkpoint) to the second's.
+vesicle_cli_python_check(cli_restart_wall_time_adds_up cli_restart_continued -c
+  "import json\ns = json.load(open('restart_half/summary.json'))\nassert s['restarted_at_step'] == 4 and s['wall_s'] > s['wall_s_this_process'] > 0, s")
 vesicle_cli_python_check(cli_restart_is_bitwise cli_restart_full
   ${CMAKE_CURRENT_SOURCE_DIR}/compare_runs.py restart_full restart_half)
 set_tests_properties(cli_restart_is_bitwise PROPERTIES

@@ -180,5 +180,19 @@ TEST_F(CheckpointTest, FailedStepKeepsTheLastGoodStateAndItsCheckpoint) {
   EXPECT_TRUE(saved.state.nodes == initial.nodes);
 }
 
+// The recorded wall time adds the time of the processes before a restart to this one's, so a
+// run continued across sessions reports the time of all of them.
+TEST_F(CheckpointTest, WallTimeAddsUpAcrossRestarts) {
+  Simulation a(make_icosphere(1), settings());
+  a.initialize();
+  const Clock::time_point start = Clock::now() - std::chrono::seconds(3);
+  CheckpointWriter checkpoints(folder_, "", 0, start, 100.0);
+  const TimeStepController controller(TimeStepSettings{});
+  const Checkpoint c = read_checkpoint(checkpoints.write(a, controller));
+  EXPECT_GE(c.wall_s, 103.0);
+  EXPECT_LT(c.wall_s, 103.0 + 60.0);
+  EXPECT_GE(checkpoints.wall_s(), c.wall_s);
+}
+
 }  // namespace
 }  // namespace vesicle
