@@ -19,6 +19,7 @@
 #include "io/config/config_reader.hpp"
 #include "io/config/config_value.hpp"
 #include "io/config/config_writer.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "time/checkpoint.hpp"
 
 namespace vesicle::cli {
@@ -124,6 +125,24 @@ std::pair<Checkpoint, fs::path> newest_valid_checkpoint(const fs::path& dir) {
                                         << ")");
 }
 
+// The energy law holds on coarser meshes, but the flow is slowed there: in phi0, Re 3, k 0.02 at
+// t = 0.6, E_K with eps = 0.02 is 41 % below level 5's on level 4 (h/2 = 2.1 eps), and with
+// eps = 0.05 23 % below on level 3 (1.65 eps) and 3 % on level 4 (0.83 eps); docs/validation.md
+// section 4.
+constexpr Real kMaxNodeSpacingPerEps = 1.25;
+
+void print_interface_resolution_note(const SimulationSetup& setup) {
+  const ModelParameters& m = setup.settings.model;
+  if (!m.has_phase_field()) return;
+  const Real spacing = mesh_quality(setup.surface.mesh, setup.surface.nodes).max_edge_length / 2;
+  if (spacing <= kMaxNodeSpacingPerEps * m.eps) return;
+  fmt::print(stderr,
+             "vesicle: note: the P2 node spacing h/2 = {:.3g} is {:.2g} eps (eps = {}): the "
+             "interface is under-resolved, which slows the flow (critical times come out late); "
+             "resolved needs h/2 <= {} eps, e.g. a finer level (docs/validation.md section 4)\n",
+             spacing, spacing / m.eps, m.eps, kMaxNodeSpacingPerEps);
+}
+
 Config restart_config(const Checkpoint& checkpoint, const fs::path& path,
                       const std::vector<std::string>& overrides) {
   Config config(simulation_schema());
@@ -177,6 +196,7 @@ void run(const RunOptions& options) {
   write_file_atomically(dir / "config.toml", config_text);
 
   SimulationSetup setup = make_simulation_setup(config);
+  print_interface_resolution_note(setup);
   const Clock::time_point wall_start = Clock::now();
   Simulation simulation(std::move(setup.surface), setup.settings);
   TimeStepController controller(setup.time_step);

@@ -15,7 +15,7 @@ ConfigSchema make_simulation_schema() {
   s.begin_group("surface");
   s.declare_choice ("surface",     "icosphere", {"icosphere", "ellipsoid", "torus", "file"},
                     "initial surface: sphere of `radius`, ellipsoid `ellipsoid_a/b/c`, torus `torus_R/r`, or `mesh_file`");
-  s.declare_integer("level",       4,    R::closed(0, 8),      "", "icosphere refinement level (20 * 4^level triangles), also for the ellipsoid; 4 resolves eps = 0.02");
+  s.declare_integer("level",       4,    R::closed(0, 8),      "", "icosphere refinement level (20 * 4^level triangles), also for the ellipsoid; eps = 0.02 keeps the energy law from 4 on but needs 5 for the flow (docs/validation.md 4)");
   s.declare_real   ("radius",      1.0,  R::greater_than(0),   "1", "sphere radius (surface = icosphere)");
   s.declare_real   ("ellipsoid_a", 1.2,  R::greater_than(0),   "1", "ellipsoid semi-axis along x (surface = ellipsoid)");
   s.declare_real   ("ellipsoid_b", 1.0,  R::greater_than(0),   "1", "ellipsoid semi-axis along y (surface = ellipsoid)");

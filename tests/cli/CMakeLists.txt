@@ -392,8 +392,10 @@ vesicle_cli_python_check(cli_output_overwrite_replaced_summary cli_overwritten_r
 
 # ---- vesicle plot, render, sweep (tiny runs: icosphere level 2, a few steps) ----
 set(tools_example ${PROJECT_SOURCE_DIR}/examples/paper/phi0_Re3_k0.02.toml)
+# Level 2 does not resolve eps = 0.02 (h/2 = 0.162): the run says so on stderr.
 vesicle_cli_test(cli_tools_run
   STDOUT "stopped: max_steps at t = .* after 4 steps"
+  STDERR "^vesicle: note: the P2 node spacing h/2 = 0\\.162 is 8\\.1 eps \\(eps = 0\\.02\\): the interface is under-resolved"
   ARGS run ${tools_example} --output tools_run --overwrite
        --set level=2 --set max_steps=4 --set output_interval=2
   FIXTURES_SETUP cli_tools_run)
