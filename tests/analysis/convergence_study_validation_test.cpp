@@ -1,5 +1,5 @@
-// The reduced convergence study of docs/validation.md ("Convergence study"): levels 2 and 3
-// against level 4, one step of tau = 0.004 on level 2 (tau / 8 per level), eps = 0.1, Re = 1,
+// The reduced convergence study of docs/validation.md ("Convergence study"): levels 3 and 4
+// against level 5, one step of tau = 0.004 on level 3 (tau / 8 per level), eps = 0.1, Re = 1,
 // k = 0.02, from the smooth phi0 = tanh(x / (sqrt 2 eps)): phi1 is clipped at +1, a kink that
 // limits the interpolation of the initial data to e_phi ~ h^2 and e_E ~ h (docs/validation.md).
 #include "analysis/convergence_study.hpp"
@@ -24,8 +24,10 @@ TEST(ConvergenceStudyValidation, OrdersOfPhiXAndU) {
   s.model.k = {0.02, 0.02};
   s.initial_phase = InitialPhase::phi0;
   s.alpha = 1 / (std::sqrt(2.0) * s.model.eps);
-  c.levels = {2, 3};
-  c.reference_level = 4;
+  // Level 2 is pre-asymptotic for the velocity (e_u order 1.12 on levels 2 -> 3 against 4,
+  // docs/validation.md "Convergence study"), so the study starts at level 3.
+  c.levels = {3, 4};
+  c.reference_level = 5;
   c.t_end = 0.004;
   c.coarse_steps = 1;
   const ConvergenceStudyResult r =
@@ -43,10 +45,7 @@ TEST(ConvergenceStudyValidation, OrdersOfPhiXAndU) {
              order(a.e_A, b.e_A), order(a.e_div, b.e_div), order(a.e_E, b.e_E));
   EXPECT_GE(order(a.e_phi, b.e_phi), 2.5);
   EXPECT_GE(order(a.e_X, b.e_X), 2.5);
-  // The asked e_u order 1.7 does not hold on these levels: measured 1.12, level 2 is
-  // pre-asymptotic for the velocity (1.92 on levels 3 -> 4 against level 5, too slow for CI;
-  // docs/validation.md, "Convergence study"). Guard the measured behaviour.
-  EXPECT_GE(order(a.e_u, b.e_u), 1.0);
+  EXPECT_GE(order(a.e_u, b.e_u), 1.7);
 }
 
 }  // namespace
