@@ -212,6 +212,12 @@ void run(const RunOptions& options) {
     simulation.restore(checkpoint->state);
     controller.restore(checkpoint->controller);
     output.emplace(SimulationOutput::resume(dir, setup.output_interval, simulation));
+    // The previous process's summary describes a stop this run goes past: a reader (sweep,
+    // critical-times) must not take it for this run's until the new one is written.
+    std::error_code ec;
+    fs::remove(dir / "summary.json", ec);
+    VESICLE_CHECK(!ec, "cannot remove the previous summary '" << (dir / "summary.json").string()
+                                                               << "': " << ec.message());
     if (!options.quiet) {
       fmt::print("continuing at step {}, t = {}\n", simulation.step_count(), simulation.time());
     }

@@ -12,7 +12,8 @@ Usage: kill_and_restart.py VESICLE WORK_DIR
    complete rows (except possibly a last line without its newline, which readers drop).
 3. The last killed run is restarted with `vesicle run --restart` and must equal the reference
    bitwise (compare_runs.py).
-4. SIGINT stops after the current step with a checkpoint of it, summary.json and exit 130.
+4. SIGINT stops after the current step with a checkpoint of it, summary.json and exit 130;
+   restarted and killed again, the run has no summary.json (the first stop's is removed).
 5. A damaged newest checkpoint is reported and the older one used; with both damaged the
    restart fails with a one-line error naming the folder.
 """
@@ -115,6 +116,20 @@ saved = sorted(os.listdir(os.path.join(interrupted, "checkpoints")))
 if p.returncode != 130 or summary["stop_reason"] != "interrupted" or \
         saved[-1] != f"checkpoint_{summary['steps']:06d}.vckp":
     fail(f"SIGINT: exit {p.returncode}, summary {summary}, checkpoints {saved}, {stderr}")
+check_readable(interrupted)
+# Restarted and killed again: the summary of the first stop is gone (it described a stop the run
+# went past; readers of the folder must not take it for the run's).
+p = subprocess.Popen([vesicle, "run", "--restart", interrupted, "--quiet"],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+next_snapshot = os.path.join(interrupted, f"fields_{summary['steps'] + 2:06d}.vtu")
+while not os.path.exists(next_snapshot):
+    if p.poll() is not None:
+        fail(f"the restarted run ended before {next_snapshot}")
+    time.sleep(0.002)
+p.send_signal(signal.SIGKILL)
+p.wait()
+if os.path.exists(os.path.join(interrupted, "summary.json")):
+    fail("a restarted, killed run still has the summary of its first stop")
 check_readable(interrupted)
 
 # Damaged checkpoints.
