@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "analysis/icosphere_nesting.hpp"
 #include "analysis/linear_reference_norm.hpp"
+#include "analysis/study_progress.hpp"
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
 #include "fe/quadrature.hpp"
@@ -36,9 +38,19 @@ Index steps_of(const ConvergenceStudySettings& c, int level) {
   return n;
 }
 
-/// A run of one level. `on_step` sees the state after initialize() (step 0) and every step.
+/// Where a level's run starts: step 0, or (the reference of a restarted study) a checkpoint.
+struct LevelStart {
+  const StudyResumePoint* resume = nullptr;
+  /// Called every checkpoint_interval steps before the last (the reference of a study with
+  /// checkpoints): with the errors so far and the area at t = 0.
+  std::function<void(Simulation&, const LevelErrors&, Real area0)> on_checkpoint;
+};
+
+/// A run of one level. `on_step` sees the state after initialize() (step 0, not on a restart)
+/// and every step.
 LevelErrors run_level(const ConvergenceStudySettings& c, const SimulationSettings& base,
-                      int level, const std::function<void(const Simulation&)>& on_step) {
+                      int level, const std::function<void(const Simulation&)>& on_step,
+                      const LevelStart& start_at = {}) {
   const auto start = Clock::now();
   SurfaceMeshData surface = make_icosphere(level, c.radius);
   LevelErrors e;
@@ -50,9 +62,21 @@ LevelErrors run_level(const ConvergenceStudySettings& c, const SimulationSetting
   SimulationSettings settings = base;
   settings.tau = e.tau;
   Simulation simulation(std::move(surface), settings);
-  const Real area0 = simulation.initialize().area;
-  on_step(simulation);
-  for (Index n = 1; n <= e.steps; ++n) {
+  Real area0 = 0, wall_before = 0;
+  if (start_at.resume) {
+    const StudyResumePoint& r = *start_at.resume;
+    check_checkpoint_mesh(r.checkpoint, simulation.mesh(), c.directory);
+    simulation.restore(r.checkpoint.state);
+    area0 = r.progress.area0;
+    e.e_A = r.progress.e_A;
+    e.e_div = r.progress.e_div;
+    wall_before = r.checkpoint.wall_s;
+  } else {
+    area0 = simulation.initialize().area;
+    on_step(simulation);
+  }
+  const Index interval = c.checkpoint_interval;
+  for (Index n = simulation.step_count() + 1; n <= e.steps; ++n) {
     try {
       simulation.step();
     } catch (const Error& error) {
@@ -61,8 +85,12 @@ LevelErrors run_level(const ConvergenceStudySettings& c, const SimulationSetting
     e.e_A = std::max(e.e_A, std::abs(simulation.diagnostics().area - area0));
     e.e_div = std::max(e.e_div, simulation.diagnostics().div_u_l2);
     on_step(simulation);
+    if (start_at.on_checkpoint && interval > 0 && n % interval == 0 && n < e.steps) {
+      e.wall_s = wall_before + seconds_since(start);
+      start_at.on_checkpoint(simulation, e, area0);
+    }
   }
-  e.wall_s = seconds_since(start);
+  e.wall_s = wall_before + seconds_since(start);
   return e;
 }
 
@@ -79,8 +107,7 @@ int reference_n_gaussians(const ConvergenceStudySettings& c) {
 
 }  // namespace
 
-ConvergenceStudyResult run_convergence_study(const ConvergenceStudySettings& c,
-                                             const std::function<void(const std::string&)>& log) {
+void check_convergence_study_settings(const ConvergenceStudySettings& c) {
   VESICLE_CHECK(!c.levels.empty(), "convergence study: no levels to compare");
   for (std::size_t i = 1; i < c.levels.size(); ++i) {
     VESICLE_CHECK(c.levels[i] > c.levels[i - 1],
@@ -97,7 +124,21 @@ ConvergenceStudyResult run_convergence_study(const ConvergenceStudySettings& c,
                            << ", tau_ratio = " << c.tau_ratio);
   VESICLE_CHECK(c.simulation.model.surface_moves(),
                 "convergence study: the compared quantities (X, area) need a moving surface");
+}
 
+ConvergenceStudyResult run_convergence_study(const ConvergenceStudySettings& c,
+                                             const std::function<void(const std::string&)>& log) {
+  check_convergence_study_settings(c);
+  // A restart finds its checkpoint first: a folder without one fails before any level runs.
+  std::optional<StudyResumePoint> resume;
+  if (c.restart) {
+    resume = newest_study_resume_point(c.directory, c.levels.size(),
+                                       [&](const std::string& w) { log("warning: " + w); });
+    VESICLE_CHECK(resume->checkpoint.config == c.config,
+                  "cannot continue the study in '"
+                      << c.directory.string()
+                      << "': its checkpoint was written with another configuration");
+  }
   ConvergenceStudyResult result;
   SimulationSettings base = c.simulation;
   base.n_gaussians = reference_n_gaussians(c);
@@ -128,24 +169,49 @@ ConvergenceStudyResult run_convergence_study(const ConvergenceStudySettings& c,
                           c.reference_level);
     stride.push_back(reference_steps / result.levels[i].steps);
   }
-  result.reference = run_level(c, base, c.reference_level, [&](const Simulation& s) {
+  const auto compare = [&](const Simulation& s) {
     const Snapshot fine = snapshot(s);
     for (std::size_t i = 0; i < c.levels.size(); ++i) {
       if (s.step_count() % stride[i] != 0) continue;
       const Snapshot& coarse = states[i][s.step_count() / stride[i]];
-      const ErrorsAtTime now{
-          s.time(), norm.l2_norm(nestings[i].prolongate(coarse.X, 3) - fine.X, 3),
-          norm.l2_norm(nestings[i].prolongate(coarse.u, 3) - fine.u, 3),
-          norm.l2_norm(nestings[i].prolongate(coarse.phi, 1) - fine.phi, 1),
-          std::abs(coarse.E_total - fine.E_total)};
-      LevelErrors& e = result.levels[i];
-      e.history.push_back(now);
-      e.e_X = std::max(e.e_X, now.e_X);
-      e.e_u = std::max(e.e_u, now.e_u);
-      e.e_phi = std::max(e.e_phi, now.e_phi);
-      e.e_E = std::max(e.e_E, now.e_E);
+      result.levels[i].history.push_back(
+          {s.time(), norm.l2_norm(nestings[i].prolongate(coarse.X, 3) - fine.X, 3),
+           norm.l2_norm(nestings[i].prolongate(coarse.u, 3) - fine.u, 3),
+           norm.l2_norm(nestings[i].prolongate(coarse.phi, 1) - fine.phi, 1),
+           std::abs(coarse.E_total - fine.E_total)});
     }
-  });
+  };
+
+  LevelStart reference_start;
+  if (resume) {
+    for (std::size_t i = 0; i < c.levels.size(); ++i) {
+      result.levels[i].history = resume->progress.history[i];
+    }
+    reference_start.resume = &*resume;
+    log(fmt::format("reference level {}: continuing at step {} of {}", c.reference_level,
+                    resume->checkpoint.state.step, reference_steps));
+  }
+  std::optional<CheckpointWriter> checkpoints;
+  if (c.checkpoint_interval > 0 && !c.directory.empty()) {
+    checkpoints.emplace(c.directory, c.config, c.checkpoint_interval, Clock::now(),
+                        resume ? resume->checkpoint.wall_s : 0);
+    reference_start.on_checkpoint = [&](Simulation& s, const LevelErrors& e, Real area0) {
+      checkpoints->write(s, TimeStepController(TimeStepSettings{}));  // the study's tau is fixed
+      s.refresh_solvers();  // as a restart from here does: bitwise the same continuation
+      StudyProgress progress{s.step_count(), area0, e.e_A, e.e_div, {}};
+      for (const LevelErrors& level : result.levels) progress.history.push_back(level.history);
+      write_study_progress(c.directory, progress);
+    };
+  }
+  result.reference = run_level(c, base, c.reference_level, compare, reference_start);
+  for (LevelErrors& e : result.levels) {
+    for (const ErrorsAtTime& a : e.history) {
+      e.e_X = std::max(e.e_X, a.e_X);
+      e.e_u = std::max(e.e_u, a.e_u);
+      e.e_phi = std::max(e.e_phi, a.e_phi);
+      e.e_E = std::max(e.e_E, a.e_E);
+    }
+  }
   log(fmt::format("reference level {}: {} steps of tau = {:.4e}, {:.1f} s", c.reference_level,
                   result.reference.steps, result.reference.tau, result.reference.wall_s));
   return result;

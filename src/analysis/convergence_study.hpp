@@ -2,6 +2,7 @@
 // The convergence study of the paper's section 4.2 (MODEL.md 5): the full model on nested
 // icosphere levels with tau ~ h^3, errors against the finest level in L^inf in time of L2 on
 // the linear reference surface, plus the area, inextensibility and total-energy errors.
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,6 +23,15 @@ struct ConvergenceStudySettings {
   /// Each level divides tau by this: 8 gives tau ~ h^3 (the study); 1 the same tau on every
   /// level, which isolates the spatial error.
   int tau_ratio = 8;
+  /// Checkpoints of the reference run, the long one: every `checkpoint_interval` reference
+  /// steps into `directory`/checkpoints, with the comparisons so far (StudyProgress); 0 or an
+  /// empty directory: none. `config` (TOML) is recorded in them.
+  std::filesystem::path directory;
+  int checkpoint_interval = 0;
+  std::string config;
+  /// Continue the reference from the newest valid checkpoint in `directory` (the compared
+  /// levels run again); the checkpoint must record `config`.
+  bool restart = false;
 };
 
 /// Errors of one level. e_X, e_u, e_phi: max over t in {0, tau_c, 2 tau_c, ..., t_end} (tau_c:
@@ -54,10 +64,15 @@ struct ConvergenceStudyResult {
   int n_gaussians = 0;              ///< phi1 Gaussians used on every level (0 unless phi1)
 };
 
+/// Throws vesicle::Error naming the inconsistent settings (levels not increasing, a reference
+/// not finer, t_end, coarse_steps or tau_ratio out of range, a fixed surface).
+void check_convergence_study_settings(const ConvergenceStudySettings& settings);
+
 /// Runs every compared level (their states at their own step times are kept), then the
 /// reference level, comparing at each reference step that is a step time of a compared level.
-/// `log` receives one line per finished level run. Throws vesicle::Error for inconsistent
-/// settings or a failing step (naming the level).
+/// `log` receives one line per finished level run (and warnings). Throws vesicle::Error for
+/// inconsistent settings, a failing step (naming the level) or a restart without a valid
+/// checkpoint.
 ConvergenceStudyResult run_convergence_study(const ConvergenceStudySettings& settings,
                                              const std::function<void(const std::string&)>& log);
 

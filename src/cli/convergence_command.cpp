@@ -4,7 +4,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
+#include <optional>
+#include <type_traits>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/convergence_study.hpp"
 #include "cli/child_process.hpp"
@@ -31,8 +37,10 @@ struct ConvergenceOptions {
   double t_end = 0.004;
   int coarse_steps = 1;
   int tau_ratio = 8;
+  int checkpoint_interval = 50;
   std::string output;
   bool overwrite = false;
+  std::string restart;  ///< folder of a study to continue
 };
 
 /// "2-4" -> {2, 3, 4}; "3" -> {3}.
@@ -46,6 +54,42 @@ std::vector<int> parse_levels(const std::string& text) {
   std::vector<int> levels;
   for (int l = first; l <= last; ++l) levels.push_back(l);
   return levels;
+}
+
+/// The study's own options, `study.json` in its folder: what --restart continues with.
+void write_study_options(const fs::path& dir, const ConvergenceOptions& o) {
+  const nlohmann::json j = {{"levels", o.levels},           {"reference_level", o.reference_level},
+                            {"t_end", o.t_end},             {"coarse_steps", o.coarse_steps},
+                            {"tau_ratio", o.tau_ratio},     {"checkpoint_interval", o.checkpoint_interval}};
+  write_file_atomically(dir / "study.json", j.dump(2) + "\n");
+}
+
+void read_study_options(const fs::path& dir, ConvergenceOptions& o) {
+  const fs::path path = dir / "study.json";
+  std::ifstream stream(path);
+  VESICLE_CHECK(stream, "cannot continue the study in '" << dir.string() << "': cannot read '"
+                                                         << path.string() << "'");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(stream);
+  } catch (const nlohmann::json::exception& e) {
+    VESICLE_THROW("'" << path.string() << "' is not valid JSON: " << e.what());
+  }
+  const auto get = [&](const char* key, auto& value) {
+    try {
+      j.at(key).get_to(value);
+    } catch (const nlohmann::json::exception&) {
+      VESICLE_THROW("'" << path.string() << "': key '" << key << "' is missing or not a "
+                        << (std::is_same_v<std::decay_t<decltype(value)>, std::string> ? "string"
+                                                                                         : "number"));
+    }
+  };
+  get("levels", o.levels);
+  get("reference_level", o.reference_level);
+  get("t_end", o.t_end);
+  get("coarse_steps", o.coarse_steps);
+  get("tau_ratio", o.tau_ratio);
+  get("checkpoint_interval", o.checkpoint_interval);
 }
 
 /// The study's defaults (phi1, Re = 1; k1 = k2 = 0.02 are the schema's; eps = 0.1, resolved on
@@ -122,17 +166,32 @@ void print_table(const ConvergenceStudyResult& r) {
              f.level, f.h, f.tau, f.e_A, f.e_div);
 }
 
-void run(const ConvergenceOptions& options) {
-  const Config config = read_study_config(options);
-  const fs::path dir = options.output;
-  VESICLE_CHECK(options.overwrite || !fs::exists(dir / "convergence.csv"),
-                "output folder '" << dir.string()
-                                  << "' already holds a study (convergence.csv); choose another "
-                                     "--output or pass --overwrite");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  VESICLE_CHECK(!ec, "cannot create output folder '" << dir.string() << "': " << ec.message());
-  write_file_atomically(dir / "config.toml", to_toml(config));
+void run(ConvergenceOptions options, bool study_options_given) {
+  const bool restarting = !options.restart.empty();
+  const fs::path dir = restarting ? options.restart : options.output;
+  std::string config_text;
+  std::optional<Config> resolved;
+  if (restarting) {
+    VESICLE_CHECK(options.config_file.empty() && options.overrides.empty() &&
+                      options.output.empty() && !options.overwrite && !study_options_given,
+                  "--restart continues the study in its folder with its own settings (config.toml, "
+                  "study.json): give no config file, --set, --output, --overwrite, --levels, "
+                  "--reference-level, --t-end, --coarse-steps, --tau-ratio or "
+                  "--checkpoint-interval");
+    read_study_options(dir, options);
+    const fs::path file = dir / "config.toml";
+    std::ifstream stream(file, std::ios::binary);
+    VESICLE_CHECK(stream, "cannot continue the study in '" << dir.string() << "': cannot read '"
+                                                           << file.string() << "'");
+    config_text.assign(std::istreambuf_iterator<char>(stream), {});
+    resolved.emplace(read_config(simulation_schema(), file, {}));
+  } else {
+    VESICLE_CHECK(!options.output.empty(), "give the output folder (--output) or a study to "
+                                           "continue (--restart)");
+    resolved.emplace(read_study_config(options));
+    config_text = to_toml(*resolved);
+  }
+  const Config& config = *resolved;
 
   ConvergenceStudySettings study;
   study.simulation = make_simulation_setup(config).settings;
@@ -142,6 +201,26 @@ void run(const ConvergenceOptions& options) {
   study.t_end = options.t_end;
   study.coarse_steps = options.coarse_steps;
   study.tau_ratio = options.tau_ratio;
+  study.directory = dir;
+  study.checkpoint_interval = options.checkpoint_interval;
+  study.config = config_text;
+  study.restart = restarting;
+  check_convergence_study_settings(study);
+
+  if (!restarting) {
+    VESICLE_CHECK(options.overwrite ||
+                      (!fs::exists(dir / "convergence.csv") && !fs::exists(dir / "study.json")),
+                  "output folder '" << dir.string()
+                                    << "' already holds a study; continue it with --restart "
+                                    << dir.string() << ", or choose another --output or pass "
+                                                       "--overwrite");
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    VESICLE_CHECK(!ec, "cannot create output folder '" << dir.string() << "': " << ec.message());
+    fs::remove_all(dir / "checkpoints", ec);  // a replaced study's must not be continued
+    write_file_atomically(dir / "config.toml", config_text);
+    write_study_options(dir, options);
+  }
   fmt::print("vesicle convergence: levels {}-{} against level {}, t in [0, {}], {} step(s) of "
              "tau = {:.4e} on level {}, tau / {} per level\n",
              study.levels.front(), study.levels.back(), study.reference_level, study.t_end,
@@ -192,10 +271,25 @@ void add_convergence_command(CLI::App& app) {
                   "level (the spatial error alone)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  cmd->add_option("--checkpoint-interval", options->checkpoint_interval,
+                  "checkpoint the reference run every this many of its steps (0 = never), so "
+                  "that --restart can continue it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--set", options->overrides, "override a key: --set key=value (repeatable)");
-  cmd->add_option("--output,-o", options->output, "output folder")->required();
+  cmd->add_option("--output,-o", options->output, "output folder");
   cmd->add_flag("--overwrite", options->overwrite, "replace a study already in the output folder");
-  cmd->callback([options] { run(*options); });
+  cmd->add_option("--restart", options->restart,
+                  "continue the study in this folder from its newest valid checkpoint, with its "
+                  "own settings (the compared levels run again)");
+  cmd->callback([options, cmd] {
+    bool study_options_given = false;
+    for (const char* name : {"--levels", "--reference-level", "--t-end", "--coarse-steps",
+                             "--tau-ratio", "--checkpoint-interval"}) {
+      study_options_given = study_options_given || cmd->count(name) > 0;
+    }
+    run(*options, study_options_given);
+  });
 }
 
 }  // namespace vesicle::cli

@@ -592,6 +592,21 @@ vesicle_cli_test(cli_convergence_tiny
   FIXTURES_SETUP cli_convergence_tiny)
 vesicle_cli_python_check(cli_convergence_tiny_files cli_convergence_tiny
   ${CMAKE_CURRENT_SOURCE_DIR}/check_convergence_output.py conv_tiny 0 1)
+# SIGKILL during the reference run; --restart continues it to the same errors; damaged progress.
+add_test(NAME cli_convergence_kill_and_restart
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_study_and_restart.py
+                 $<TARGET_FILE:vesicle> ${cli_work_dir})
+set_tests_properties(cli_convergence_kill_and_restart PROPERTIES LABELS quick)
+vesicle_cli_test(cli_convergence_restart_keeps_settings EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --restart continues the study in its folder with its own settings"
+  ARGS convergence --restart conv_none --levels 1-2)
+vesicle_cli_test(cli_convergence_restart_needs_study EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: cannot continue the study in 'conv_none': cannot read 'conv_none/study.json'"
+  ARGS convergence --restart conv_none)
+vesicle_cli_test(cli_convergence_existing_study EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: output folder 'conv_tiny' already holds a study; continue it with --restart conv_tiny"
+  ARGS convergence --levels 0-1 --reference-level 2 --output conv_tiny
+  FIXTURES_REQUIRED cli_convergence_tiny)
 vesicle_cli_test(cli_convergence_reference_not_finer EXIT 1 ONE_LINE_STDERR
   STDERR "^vesicle: error: convergence study: the reference level 2 must be finer than level 2"
   ARGS convergence --levels 1-2 --reference-level 2 --output conv_bad)
