@@ -250,7 +250,8 @@ void add_convergence_command(CLI::App& app) {
       "convergence study of the paper's section 4.2: phi1, Re = 1, k = 0.02 (eps = 0.1, "
       "beta = 4 by default) on nested icosphere levels with tau ~ h^3 (tau / 8 per level), errors against a finer reference level "
       "(docs/validation.md); the keys level, tau, t_end and the stopping rules of the "
-      "configuration are not used");
+      "configuration are not used; --restart DIR continues an interrupted study from the "
+      "checkpoint of its reference run");
   cmd->add_option("config", options->config_file, "TOML configuration (see `vesicle config --list`)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--levels", options->levels, "compared icosphere levels FIRST-LAST")

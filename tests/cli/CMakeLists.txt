@@ -615,4 +615,5 @@ vesicle_cli_test(cli_convergence_bad_levels EXIT 1 ONE_LINE_STDERR
   ARGS convergence --levels 3-1 --output conv_bad)
 vesicle_cli_test(cli_convergence_help
   ARGS convergence --help
-  STDOUT "Usage: .* convergence " "--levels" "--reference-level" "--t-end" "--tau-ratio")
+  STDOUT "Usage: .* convergence " "--levels" "--reference-level" "--t-end" "--tau-ratio"
+         "--checkpoint-interval" "--restart")
