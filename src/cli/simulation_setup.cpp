@@ -57,6 +57,7 @@ SimulationSetup make_simulation_setup(const Config& c) {
   m.k = {c.get_real("k1"), c.get_real("k2")};
   m.H0 = {c.get_real("H0_1"), c.get_real("H0_2")};
   m.gl_normal_force = c.get_bool("gl_normal_force");
+  m.conserve_momentum = c.get_bool("conserve_momentum");
   m.shape_operator = c.get_string("shape_operator") == "projected_normal"
                          ? ShapeOperatorMethod::projected_normal
                          : ShapeOperatorMethod::p2_map;

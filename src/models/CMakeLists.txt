@@ -4,6 +4,7 @@ add_library(vesicle_models STATIC
   surface_flow_step.cpp
   cahn_hilliard_step.cpp
   energies.cpp
+  rigid_motion.cpp
   initial_conditions.cpp
 )
 target_link_libraries(vesicle_models PUBLIC vesicle_assembly)

@@ -29,6 +29,9 @@ struct ModelParameters {
   PhaseInterpolation k{0.02, 0.02};  ///< bending stiffness k(phi) (k1 at phi = +1)
   PhaseInterpolation H0{0.0, 0.0};   ///< spontaneous curvature H0(phi)
   bool gl_normal_force = true;       ///< include the Ginzburg-Landau normal force (MODEL.md 3.3 b)
+  /// On a moving surface, let the momentum and angular momentum change only by friction, as in
+  /// the continuous model (the discrete forces have a net force and torque of discretization size).
+  bool conserve_momentum = true;
   /// Default from the energy law: with the projected normal the spatial part of the residual r^n
   /// is about zero on levels 2-3, with the P2 map's B it is 0.013 and 0.007 (docs/validation.md).
   ShapeOperatorMethod shape_operator = ShapeOperatorMethod::projected_normal;

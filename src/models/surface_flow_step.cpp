@@ -244,6 +244,39 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
   });
 }
 
+// Holds the momenta of u^n on S^{n-1} at their target (FlowStepInput::momenta) by subtracting
+// the rigid velocity v that carries the excess: u^n - v and Y^n - tau v. For the translation this is exactly the solution with a uniform
+// Lagrange force: the step is Galilean invariant, (c, 0, 0, tau c) with a constant c satisfies
+// every row except the momentum rows, where it gives (1/tau + gamma)(c, v) (grad_C c = 0,
+// sigma(c) = 0, div_P c = 0, c.nu - c.nu = 0 in the kinematic row), so p^n and H^n stay. A
+// rotation is not invisible to the advection and mesh rows, so for it this is a projection,
+// off the multiplier solution by O(tau |omega|) with omega the spin of one step's net torque.
+void SurfaceFlowStep::conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& in,
+                                       FlowStepResult& result) const {
+  Momenta target;
+  if (in.momenta) {
+    target = *in.momenta;
+  } else {
+    const Real decay = 1.0 / (1.0 + parameters_.gamma * in.tau);
+    const Momenta before = momenta(geometry, *in.u_old);
+    target = {decay * before.linear, decay * before.angular};
+  }
+  const Momenta after = momenta(geometry, result.u);
+  const Momenta excess{after.linear - target.linear, after.angular - target.angular};
+  const RigidVelocity v = rigid_velocity(geometry, excess);
+  const Index n2 = p2_.n_dofs();
+  const Points& x = geometry.nodes();
+  for (Index a = 0; a < n2; ++a) {
+    const Vec3 va = v.at(x.row(a).transpose());
+    for (int i = 0; i < 3; ++i) {
+      result.u[i * n2 + a] -= va[i];
+      result.Y[i * n2 + a] -= in.tau * va[i];
+    }
+  }
+  result.removed_momentum = excess.linear.norm();
+  result.removed_angular_momentum = excess.angular.norm();
+}
+
 FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
                                       const ElementColoring& coloring, const ShapeOperatorField& B,
                                       const FlowStepInput& input) {
@@ -295,6 +328,7 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
   if (moving_) {
     result.H = x.segment(layout_.offset(kH), layout_.field_size(kH));
     result.Y = x.segment(layout_.offset(kY), layout_.field_size(kY));
+    if (parameters_.conserve_momentum) conserve_momenta(geometry, input, result);
   } else {
     result.lambda = x.segment(layout_.offset(kLambda), layout_.field_size(kLambda));
   }

@@ -4,12 +4,18 @@
 // (Barrett-Garcke-Nuernberg redistribution), one linear system for (u, p, H, Y) on S^{n-1}.
 // On a stationary surface (MODEL.md 6) the same momentum and continuity equations are solved
 // with u.nu_h = 0 imposed by a P2 Lagrange multiplier lambda and the mean pressure fixed to zero.
+// On a moving surface the momentum and angular momentum of u^n change only by the friction
+// gamma, as in the continuous model, unless parameters.conserve_momentum is off: the discrete
+// forces have a net force and torque of the size of the discretization error
+// (net_force_test.cpp), and with gamma = 0 nothing else keeps the vesicle from accelerating and
+// spinning as a whole (docs/validation.md section 4).
 #include <memory>
 
 #include "assembly/element_coloring.hpp"
 #include "assembly/system_matrix.hpp"
 #include "linalg/linear_solver.hpp"
 #include "models/model_parameters.hpp"
+#include "models/rigid_motion.hpp"
 #include "models/shape_operator.hpp"
 #include "models/surface_fields.hpp"
 
@@ -22,12 +28,18 @@ struct FlowStepInput {
   const VecX* u_old = nullptr;  ///< u^{n-1} (P2)^3 blocked
   const VecX* w = nullptr;      ///< relative velocity w^{n-1} = u^{n-1} - Y^{n-1}/tau, blocked
   Real tau = 0;
+  /// The momenta u^n must have when parameters.conserve_momentum is on (moving surface); nullptr
+  /// means those of u^{n-1} times 1/(1 + gamma tau). A simulation passes its initial momenta times
+  /// the friction decay so far, which keeps what the lift changes from accumulating.
+  const Momenta* momenta = nullptr;
 };
 
 /// Result of one flow step.
 struct FlowStepResult {
   VecX u, p, H, Y;  ///< H and Y are empty on a stationary surface
   VecX lambda;      ///< normal-velocity multiplier (stationary surface only)
+  /// |momentum| and |angular momentum| that conserve_momentum removed (0 without it)
+  Real removed_momentum = 0, removed_angular_momentum = 0;
   int iterations = 0;
   Real relative_residual = 0;
   Real assembly_seconds = 0, solve_seconds = 0;
@@ -55,6 +67,8 @@ class SurfaceFlowStep {
  private:
   void assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
                 const ShapeOperatorField& B, const FlowStepInput& input);
+  void conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& input,
+                        FlowStepResult& result) const;
 
   ModelParameters parameters_;
   bool moving_;

@@ -60,6 +60,8 @@ Checkpoint read_checkpoint(const fs::path& path) {
   s.diagnostics = StepDiagnostics::from_values({d.data(), static_cast<std::size_t>(d.size())});
   s.relaxation_iterations = static_cast<int>(file.integer("relaxation_iterations"));
   s.n_gaussians = static_cast<int>(file.integer("n_gaussians"));
+  const Eigen::MatrixXd m = file.reals("momenta", 6, 1);
+  s.momenta = {m.col(0).head<3>(), m.col(0).tail<3>()};
   c.controller.tau = file.real("controller_tau");
   c.controller.previous_tau = file.real("controller_previous_tau");
   c.controller.previous_dphi = file.reals("controller_previous_dphi", -1, 1);
@@ -133,6 +135,9 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_reals("diagnostics", as_matrix(s.diagnostics.values()));
   file.set_integers("relaxation_iterations", {s.relaxation_iterations});
   file.set_integers("n_gaussians", {s.n_gaussians});
+  Eigen::MatrixXd momenta(6, 1);
+  momenta << s.momenta.linear, s.momenta.angular;
+  file.set_reals("momenta", momenta);
   const TimeStepControllerState& c = controller.state();
   file.set_reals("controller_tau", Eigen::MatrixXd::Constant(1, 1, c.tau));
   file.set_reals("controller_previous_tau", Eigen::MatrixXd::Constant(1, 1, c.previous_tau));

@@ -55,7 +55,7 @@ void Simulation::refresh_solvers() { make_solvers(); }
 
 SimulationState Simulation::state() const {
   return {geometry_->nodes(), fields_, w_, t_, step_, diagnostics_, relaxation_iterations_,
-          n_gaussians_};
+          n_gaussians_, momenta_};
 }
 
 void Simulation::restore(const SimulationState& state) {
@@ -78,6 +78,7 @@ void Simulation::restore(const SimulationState& state) {
   diagnostics_ = state.diagnostics;
   relaxation_iterations_ = state.relaxation_iterations;
   n_gaussians_ = state.n_gaussians;
+  momenta_ = state.momenta;
 }
 
 const StepDiagnostics& Simulation::initialize() {
@@ -114,6 +115,7 @@ const StepDiagnostics& Simulation::initialize() {
   }
   fields_.p = VecX::Zero(surface_.mesh.n_vertices());
   w_ = fields_.u;  // Y^0 = 0
+  momenta_ = momenta(*geometry_, fields_.u);
   B_ = std::make_unique<ShapeOperatorField>(*geometry_, coloring_, par.shape_operator);
   diagnostics_ = StepDiagnostics{};
   diagnostics_.tau = settings_.tau;
@@ -144,12 +146,16 @@ const StepDiagnostics& Simulation::step(Real tau) {
     d.ch_assembly_s = ch.assembly_seconds;
     d.ch_solve_s = ch.solve_seconds;
   }
-  // (2) Flow, bending and surface update on S^{n-1}.
+  // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
+  const Real decay = 1.0 / (1.0 + par.gamma * tau);
+  const Momenta momenta{decay * momenta_.linear, decay * momenta_.angular};
   const FlowStepResult flow =
-      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau});
+      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau, &momenta});
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;
+  d.removed_momentum = flow.removed_momentum;
+  d.removed_angular_momentum = flow.removed_angular_momentum;
   d.flow_assembly_s = flow.assembly_seconds;
   d.flow_solve_s = flow.solve_seconds;
   measure_dissipation(*geometry_, next, par, d);
@@ -187,6 +193,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.energy_residual = (d.E_total - diagnostics_.E_total) / tau + d.dissipation;
   d.step_s = seconds_since(start);
   fields_ = std::move(next);
+  momenta_ = momenta;
   diagnostics_ = d;
   t_ = d.t;
   ++step_;

@@ -44,6 +44,9 @@ struct SimulationState {
   StepDiagnostics diagnostics; ///< of step n (E^n enters the energy residual of step n+1)
   int relaxation_iterations = 0;
   int n_gaussians = 0;
+  /// What conserve_momentum holds the momenta of u^n to: those of u^0 times the friction decay
+  /// prod 1/(1 + gamma tau_k) (rigid_motion.hpp)
+  Momenta momenta;
 };
 
 class Simulation {
@@ -101,6 +104,7 @@ class Simulation {
   Index step_ = 0;
   int relaxation_iterations_ = 0;
   int n_gaussians_ = 0;
+  Momenta momenta_;
 };
 
 }  // namespace vesicle

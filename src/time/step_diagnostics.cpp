@@ -9,6 +9,7 @@
 #include "common/error.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/energies.hpp"
+#include "models/rigid_motion.hpp"
 
 namespace vesicle {
 
@@ -20,6 +21,8 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("E_H", d.E_H), f("E_total", d.E_total), f("dissipation", d.dissipation);
   f("energy_residual", d.energy_residual), f("area", d.area), f("volume", d.volume);
   f("phi_integral", d.phi_integral), f("div_u_l2", d.div_u_l2), f("u_normal_l2", d.u_normal_l2);
+  f("momentum", d.momentum), f("angular_momentum", d.angular_momentum);
+  f("removed_momentum", d.removed_momentum), f("removed_angular_momentum", d.removed_angular_momentum);
   f("K_min", d.K_min), f("K_max", d.K_max), f("H_min", d.H_min), f("H_max", d.H_max);
   f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
   f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
@@ -62,6 +65,9 @@ void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
                    const SurfaceFields& fields, const ModelParameters& parameters,
                    StepDiagnostics& d) {
   d.E_K = kinetic_energy(geometry, fields.u);
+  const Momenta m = momenta(geometry, fields.u);
+  d.momentum = m.linear.norm();
+  d.angular_momentum = m.angular.norm();
   d.E_GL = parameters.has_phase_field() ? ginzburg_landau_energy(geometry, fields.phi, parameters)
                                         : 0.0;
   d.E_H = fields.H.size() ? helfrich_energy(geometry, fields.phi, fields.H, parameters) : 0.0;

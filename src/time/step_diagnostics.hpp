@@ -22,6 +22,10 @@ struct StepDiagnostics {
   Real area = 0, volume = 0, phi_integral = 0;
   Real div_u_l2 = 0;         ///< ||div_P u^n||_{L2(S^{n-1})}
   Real u_normal_l2 = 0;      ///< ||u^n . nu||_{L2(S^{n-1})}
+  Real momentum = 0;         ///< |int u^n| on S^n
+  Real angular_momentum = 0; ///< |int (x - x_c) cross u^n| on S^n, x_c its centroid
+  /// What conserve_momentum removed from u^n on S^{n-1} (rigid_motion.hpp)
+  Real removed_momentum = 0, removed_angular_momentum = 0;
   Real K_min = 0, K_max = 0; ///< Gaussian curvature of B_h over the quadrature points
   Real H_min = 0, H_max = 0; ///< nodal values of the mean curvature unknown H_h
   Real trB_minus_H_l2 = 0;   ///< ||tr B_h - H_h||_{L2}
@@ -41,7 +45,7 @@ struct StepDiagnostics {
 };
 
 /// Fills the quantities of `d` that live on the surface S^n: energies, area, volume, phi
-/// integral, K, H, tr B - H, per-phase curvature, minimum angle.
+/// integral, momentum, K, H, tr B - H, per-phase curvature, minimum angle.
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
                    const SurfaceFields& fields, const ModelParameters& parameters,
                    StepDiagnostics& d);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "models/rigid_motion.hpp"
 #include "run_fixtures.hpp"
 
 namespace vesicle {
@@ -55,6 +56,43 @@ TEST(ShortRun, MinimumAngleStaysBounded) {
     EXPECT_GT(lowest, 20.0);
     EXPECT_GT(lowest, d[0].min_angle - 3.0);
   }
+}
+
+// Momenta over 20 steps of tau = 0.01 on level 2, with an initial rotation about the z axis
+// (the shifted ellipsoid is not axisymmetric and off the axis: the start has momentum and
+// angular momentum, and the rotation drives a flow) and with friction. With conserve_momentum
+// the momenta of u^n on S^{n-1}, where step n was solved, are those of u^0 times the friction
+// decay, to round-off; without it the net force and torque of the discrete forces add to them.
+TEST(ShortRun, MomentaChangeOnlyByFriction) {
+  Real error[2][2];  // [conserve][linear, angular], relative to the initial momenta
+  for (const bool conserve : {false, true}) {
+    SimulationSettings settings = coarse_settings(0.01);
+    settings.initial_rotation = 0.5;
+    settings.model.gamma = 1.0;
+    settings.model.conserve_momentum = conserve;
+    Simulation simulation(shifted_ellipsoid(2), settings);
+    simulation.initialize();
+    const Momenta m0 = momenta(simulation.geometry(), simulation.fields().u);
+    Real decay = 1;
+    error[conserve][0] = error[conserve][1] = 0;
+    for (int n = 1; n <= 20; ++n) {
+      const SurfaceGeometry before(simulation.mesh(), simulation.geometry().nodes(),
+                                   triangle_quadrature(settings.quadrature_degree));
+      simulation.step();
+      decay /= 1 + settings.model.gamma * settings.tau;
+      const Momenta m = momenta(before, simulation.fields().u);
+      error[conserve][0] = std::max(error[conserve][0],
+                                    (m.linear - decay * m0.linear).norm() / m0.linear.norm());
+      error[conserve][1] = std::max(error[conserve][1],
+                                    (m.angular - decay * m0.angular).norm() / m0.angular.norm());
+    }
+    std::printf("conserve_momentum %d: |P^0| %.4f |L^0| %.4f, max relative error of P^n %.3e, "
+                "of L^n %.3e\n",
+                conserve, m0.linear.norm(), m0.angular.norm(), error[conserve][0],
+                error[conserve][1]);
+  }
+  EXPECT_LT(std::max(error[1][0], error[1][1]), 1e-12);
+  EXPECT_GT(std::min(error[0][0], error[0][1]), 1e-6);  // there is something to conserve
 }
 
 }  // namespace
