@@ -245,12 +245,13 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
 }
 
 // Holds the momenta of u^n on S^{n-1} at their target (FlowStepInput::momenta) by subtracting
-// the rigid velocity v that carries the excess: u^n - v and Y^n - tau v. For the translation this is exactly the solution with a uniform
-// Lagrange force: the step is Galilean invariant, (c, 0, 0, tau c) with a constant c satisfies
-// every row except the momentum rows, where it gives (1/tau + gamma)(c, v) (grad_C c = 0,
-// sigma(c) = 0, div_P c = 0, c.nu - c.nu = 0 in the kinematic row), so p^n and H^n stay. A
-// rotation is not invisible to the advection and mesh rows, so for it this is a projection,
-// off the multiplier solution by O(tau |omega|) with omega the spin of one step's net torque.
+// the rigid velocity v that carries the excess: u^n - v and Y^n - tau v. For the translation
+// this is exactly the solution with a uniform Lagrange force: the step is Galilean invariant,
+// (c, 0, 0, tau c) with a constant c satisfies every row except the momentum rows, where it
+// gives (1/tau + gamma)(c, v) (grad_C c = 0, sigma(c) = 0, div_P c = 0, c.nu - c.nu = 0 in the
+// kinematic row), so p^n and H^n stay. The advection and mesh rows do see a rotation, so for it
+// this is a projection, off the multiplier solution by O(tau |omega|), omega the spin of one
+// step's net torque.
 void SurfaceFlowStep::conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& in,
                                        FlowStepResult& result) const {
   Momenta target;

@@ -148,9 +148,9 @@ const StepDiagnostics& Simulation::step(Real tau) {
   }
   // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
-  const Momenta momenta{decay * momenta_.linear, decay * momenta_.angular};
+  const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
   const FlowStepResult flow =
-      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau, &momenta});
+      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau, &target});
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;
@@ -193,7 +193,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.energy_residual = (d.E_total - diagnostics_.E_total) / tau + d.dissipation;
   d.step_s = seconds_since(start);
   fields_ = std::move(next);
-  momenta_ = momenta;
+  momenta_ = target;
   diagnostics_ = d;
   t_ = d.t;
   ++step_;
