@@ -1,9 +1,9 @@
 #include "models/energies.hpp"
 
 #include <cmath>
-#include <vector>
 
 #include "common/error.hpp"
+#include "geometry/element_sum.hpp"
 #include "models/material_functions.hpp"
 #include "models/surface_fields.hpp"
 
@@ -15,19 +15,6 @@ void check_scalar(const SurfaceGeometry& geometry, const VecX& f, const char* wh
   VESICLE_CHECK(f.size() == geometry.mesh().n_p2_nodes(),
                 what << ": expected a P2 field of " << geometry.mesh().n_p2_nodes()
                      << " values, got " << f.size());
-}
-
-// Sum over elements of element_integral(t), the per-element values computed in parallel and
-// added in element order (deterministic whatever the thread count).
-template <class ElementIntegral>
-Real sum_over_elements(const SurfaceGeometry& geometry, ElementIntegral&& element_integral) {
-  const Index ne = geometry.n_elements();
-  std::vector<Real> partial(static_cast<std::size_t>(ne), 0.0);
-#pragma omp parallel for schedule(static)
-  for (Index t = 0; t < ne; ++t) partial[static_cast<std::size_t>(t)] = element_integral(t);
-  Real total = 0.0;
-  for (Real p : partial) total += p;
-  return total;
 }
 
 }  // namespace

@@ -254,16 +254,8 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
 // step's net torque.
 void SurfaceFlowStep::conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& in,
                                        FlowStepResult& result) const {
-  Momenta target;
-  if (in.momenta) {
-    target = *in.momenta;
-  } else {
-    const Real decay = 1.0 / (1.0 + parameters_.gamma * in.tau);
-    const Momenta before = momenta(geometry, *in.u_old);
-    target = {decay * before.linear, decay * before.angular};
-  }
   const Momenta after = momenta(geometry, result.u);
-  const Momenta excess{after.linear - target.linear, after.angular - target.angular};
+  const Momenta excess{after.linear - in.momenta.linear, after.angular - in.momenta.angular};
   const RigidVelocity v = rigid_velocity(geometry, excess);
   const Index n2 = p2_.n_dofs();
   const Points& x = geometry.nodes();

@@ -28,10 +28,9 @@ struct FlowStepInput {
   const VecX* u_old = nullptr;  ///< u^{n-1} (P2)^3 blocked
   const VecX* w = nullptr;      ///< relative velocity w^{n-1} = u^{n-1} - Y^{n-1}/tau, blocked
   Real tau = 0;
-  /// The momenta u^n must have when parameters.conserve_momentum is on (moving surface); nullptr
-  /// means those of u^{n-1} times 1/(1 + gamma tau). A simulation passes its initial momenta times
-  /// the friction decay so far, which keeps what the lift changes from accumulating.
-  const Momenta* momenta = nullptr;
+  /// The momenta u^n must have when parameters.conserve_momentum is on (moving surface). A
+  /// simulation passes its initial momenta times the friction decay so far (zero from rest).
+  Momenta momenta{};
 };
 
 /// Result of one flow step.

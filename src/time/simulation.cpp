@@ -150,7 +150,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
   const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
   const FlowStepResult flow =
-      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau, &target});
+      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau, target});
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;

@@ -145,11 +145,11 @@ Real relative(const VecX& a, const VecX& e) { return (a - e).norm() / e.norm(); 
 
 struct StepCase {
   StepCase() : par(force_parameters(1.0, 0.02, 0.5)), s(2, par) {}
-  FlowStepResult step(bool conserve, const VecX& u_old, const VecX& w) {
+  FlowStepResult step(bool conserve, const VecX& u_old, const VecX& w, const Momenta& target = {}) {
     ModelParameters p = par;
     p.conserve_momentum = conserve;
     flow = std::make_unique<SurfaceFlowStep>(s.data.mesh, p, make_linear_solver("umfpack"));
-    return flow->solve(s.geometry, s.coloring, s.B, {&s.phi, &s.mu, &u_old, &w, tau});
+    return flow->solve(s.geometry, s.coloring, s.B, {&s.phi, &s.mu, &u_old, &w, tau, target});
   }
   ModelParameters par;
   ForceState s;
@@ -189,18 +189,19 @@ TEST(MomentumConservation, TheStepIsGalileanInvariant) {
   EXPECT_LT(std::max({du, dY, dp, dH}), 1e-9);
 }
 
-// With conservation, the momenta of u^n are those of u^{n-1} times 1/(1 + gamma tau), from a
-// start that has both (a rigid motion on top of the flow of one step).
+// With conservation and the target of a simulation, those of u^{n-1} times 1/(1 + gamma tau),
+// the momenta of u^n are the target, from a start that has both momenta (a rigid motion on top
+// of the flow of one step).
 TEST(MomentumConservation, MomentaChangeOnlyByFriction) {
   StepCase c;
   const VecX zero = VecX::Zero(3 * c.s.n);
   const VecX u_old =
       c.step(false, zero, zero).u + rigid_field(c.s.data.nodes, {0.2, 0.1, -0.3}, {0.5, -0.4, 0.3});
   const Momenta before = momenta(c.s.geometry, u_old);
-  const FlowStepResult free = c.step(false, u_old, u_old);
-  const FlowStepResult held = c.step(true, u_old, u_old);
-  const Momenta after = momenta(c.s.geometry, held.u), drifted = momenta(c.s.geometry, free.u);
   const Real d = 1.0 / (1.0 + c.par.gamma * c.tau);
+  const FlowStepResult free = c.step(false, u_old, u_old);
+  const FlowStepResult held = c.step(true, u_old, u_old, {d * before.linear, d * before.angular});
+  const Momenta after = momenta(c.s.geometry, held.u), drifted = momenta(c.s.geometry, free.u);
   const Real eP = (after.linear - d * before.linear).norm() / before.linear.norm();
   const Real eL = (after.angular - d * before.angular).norm() / before.angular.norm();
   const Real fP = (drifted.linear - d * before.linear).norm() / before.linear.norm();
