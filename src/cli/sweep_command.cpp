@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -223,9 +224,17 @@ nlohmann::json read_summary(const fs::path& dir) {
   }
 }
 
-bool is_finished(const nlohmann::json& summary) {
-  return summary.is_object() && summary.contains("stop_reason") &&
-         summary["stop_reason"] != "interrupted";
+/// Whether a run needs no more work: it stopped, and not because it was interrupted or because
+/// of a step limit that its configuration `config` (the sweep's, now) has raised or removed.
+bool is_finished(const nlohmann::json& summary, const Config& config) {
+  if (!summary.is_object() || !summary.contains("stop_reason")) return false;
+  const nlohmann::json& reason = summary["stop_reason"];
+  if (reason == "interrupted") return false;
+  if (reason == "max_steps") {
+    const std::int64_t max_steps = config.get_int("max_steps");
+    return max_steps > 0 && summary.value("steps", std::int64_t{0}) >= max_steps;
+  }
+  return true;
 }
 
 /// The last non-empty line of a run's log, without the "vesicle: error: " prefix.
@@ -391,8 +400,10 @@ void sweep(const SweepOptions& options) {
   const std::vector<GridAxis> axes = grid_axes(options);
   const fs::path output = options.output;
   const std::vector<SweepRun> runs = expand(axes, output);
+  std::vector<Config> configs;  // resolved up front: a bad key fails before any run starts
   for (const SweepRun& run : runs) {
-    read_config(simulation_schema(), config_path(options), run_overrides(options, axes, run));
+    configs.push_back(
+        read_config(simulation_schema(), config_path(options), run_overrides(options, axes, run)));
   }
   std::error_code ec;
   fs::create_directories(output, ec);
@@ -400,7 +411,7 @@ void sweep(const SweepOptions& options) {
 
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!is_finished(read_summary(runs[i].dir))) pending.push_back(i);
+    if (!is_finished(read_summary(runs[i].dir), configs[i])) pending.push_back(i);
   }
   fmt::print("vesicle sweep: {} runs ({} already finished), {} at a time, in {}\n", runs.size(),
              runs.size() - pending.size(), options.jobs, output.string());
@@ -502,7 +513,8 @@ void add_sweep_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sweep",
       "run a grid of configurations (child `vesicle run`s, --jobs at a time) and collect their "
-      "summary.json into sweep.csv and sweep.md; finished runs are skipped when invoked again");
+      "summary.json into sweep.csv and sweep.md; finished runs are skipped when invoked again, "
+      "runs stopped at max_steps continue if it is raised");
   cmd->add_option("config", options->config_file, "TOML configuration shared by every run")
       ->check(CLI::ExistingFile);
   cmd->add_option("--grid", options->grid,

@@ -482,6 +482,17 @@ vesicle_cli_test(cli_sweep_restart
   FIXTURES_REQUIRED cli_sweep_restart_interrupted FIXTURES_SETUP cli_sweep_restart)
 vesicle_cli_python_check(cli_sweep_restart_continued cli_sweep_restart -c
   "import json\ns = json.load(open('tools_sweep_restart/Re=3/summary.json'))\nassert s['steps'] == 4 and s['restarted_at_step'] == 2, s\nassert len(open('tools_sweep_restart/Re=3/diagnostics.csv').readlines()) == 6")
+set_tests_properties(cli_sweep_restart_continued PROPERTIES
+                     FIXTURES_SETUP cli_sweep_restart_checked)
+# A run that stopped at max_steps is finished for the same sweep, but continues from its last
+# checkpoint when the sweep raises max_steps (here 4 -> 6).
+vesicle_cli_test(cli_sweep_more_steps
+  STDOUT "1 runs \\(0 already finished\\)" " Re=3: max_steps at t = 0\\.006 "
+  ARGS sweep ${tools_example} --grid Re=3 --set level=2 --set max_steps=6 --set output_interval=0
+       --output tools_sweep_restart
+  FIXTURES_REQUIRED cli_sweep_restart_checked FIXTURES_SETUP cli_sweep_more_steps)
+vesicle_cli_python_check(cli_sweep_more_steps_continued cli_sweep_more_steps -c
+  "import json\ns = json.load(open('tools_sweep_restart/Re=3/summary.json'))\nassert s['steps'] == 6 and s['restarted_at_step'] == 4, s\nassert len(open('tools_sweep_restart/Re=3/diagnostics.csv').readlines()) == 8")
 # A failing run (its mesh file does not exist) is a table row; the other run still runs.
 vesicle_cli_test(cli_sweep_failure
   EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: 1 of 2 runs failed \\(see tools_sweep_fail/sweep\\.md\\)"
