@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <memory>
 #include <optional>
 #include <type_traits>
@@ -179,12 +178,12 @@ void run(ConvergenceOptions options, bool study_options_given) {
                   "--reference-level, --t-end, --coarse-steps, --tau-ratio or "
                   "--checkpoint-interval");
     read_study_options(dir, options);
+    // The text itself is kept: the reference's checkpoint must have been written with it.
     const fs::path file = dir / "config.toml";
-    std::ifstream stream(file, std::ios::binary);
-    VESICLE_CHECK(stream, "cannot continue the study in '" << dir.string() << "': cannot read '"
-                                                           << file.string() << "'");
-    config_text.assign(std::istreambuf_iterator<char>(stream), {});
-    resolved.emplace(read_config(simulation_schema(), file, {}));
+    config_text = read_config_file(file);
+    resolved.emplace(simulation_schema());
+    apply_toml_text(*resolved, config_text, file.string());
+    resolved->check_constraints();
   } else {
     VESICLE_CHECK(!options.output.empty(), "give the output folder (--output) or a study to "
                                            "continue (--restart)");

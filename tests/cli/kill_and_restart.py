@@ -23,11 +23,12 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 import xml.etree.ElementTree as ElementTree
 
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+from signal_run import signal_when_exists
 
 vesicle, work = sys.argv[1:3]
 here = os.path.dirname(os.path.abspath(__file__))
@@ -81,15 +82,8 @@ killed = os.path.join(work, "kill_victim")
 # Kill once snapshot k exists, after a further delay (inside the next step or its output).
 for k, delay in ((1, 0.0), (3, 0.01), (5, 0.03), (7, 0.002)):
     shutil.rmtree(killed, ignore_errors=True)
-    p = subprocess.Popen([vesicle, "run", "--output", killed, *settings],
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    while not os.path.exists(os.path.join(killed, f"fields_{k:06d}.vtu")):
-        if p.poll() is not None:
-            fail(f"the run ended before snapshot {k}")
-        time.sleep(0.002)
-    time.sleep(delay)
-    p.send_signal(signal.SIGKILL)
-    p.wait()
+    signal_when_exists([vesicle, "run", "--output", killed, *settings],
+                       os.path.join(killed, f"fields_{k:06d}.vtu"), signal.SIGKILL, delay)
     check_readable(killed)
 
 checkpoints = sorted(os.listdir(os.path.join(killed, "checkpoints")))
@@ -105,29 +99,19 @@ subprocess.run([sys.executable, os.path.join(here, "compare_runs.py"), reference
 # SIGINT: the current step is finished, a checkpoint and the summary are written, exit 130.
 interrupted = os.path.join(work, "kill_interrupted")
 shutil.rmtree(interrupted, ignore_errors=True)
-p = subprocess.Popen([vesicle, "run", "--output", interrupted, *settings],
-                     stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-while not os.path.exists(os.path.join(interrupted, "fields_000003.vtu")):
-    time.sleep(0.002)
-p.send_signal(signal.SIGINT)
-_, stderr = p.communicate()
+code, stderr = signal_when_exists([vesicle, "run", "--output", interrupted, *settings],
+                                  os.path.join(interrupted, "fields_000003.vtu"), signal.SIGINT)
 summary = json.load(open(os.path.join(interrupted, "summary.json")))
 saved = sorted(os.listdir(os.path.join(interrupted, "checkpoints")))
-if p.returncode != 130 or summary["stop_reason"] != "interrupted" or \
+if code != 130 or summary["stop_reason"] != "interrupted" or \
         saved[-1] != f"checkpoint_{summary['steps']:06d}.vckp":
-    fail(f"SIGINT: exit {p.returncode}, summary {summary}, checkpoints {saved}, {stderr}")
+    fail(f"SIGINT: exit {code}, summary {summary}, checkpoints {saved}, {stderr}")
 check_readable(interrupted)
 # Restarted and killed again: the summary of the first stop is gone (it described a stop the run
 # went past; readers of the folder must not take it for the run's).
-p = subprocess.Popen([vesicle, "run", "--restart", interrupted, "--quiet"],
-                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-next_snapshot = os.path.join(interrupted, f"fields_{summary['steps'] + 2:06d}.vtu")
-while not os.path.exists(next_snapshot):
-    if p.poll() is not None:
-        fail(f"the restarted run ended before {next_snapshot}")
-    time.sleep(0.002)
-p.send_signal(signal.SIGKILL)
-p.wait()
+signal_when_exists([vesicle, "run", "--restart", interrupted, "--quiet"],
+                   os.path.join(interrupted, f"fields_{summary['steps'] + 2:06d}.vtu"),
+                   signal.SIGKILL)
 if os.path.exists(os.path.join(interrupted, "summary.json")):
     fail("a restarted, killed run still has the summary of its first stop")
 check_readable(interrupted)

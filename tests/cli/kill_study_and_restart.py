@@ -17,7 +17,8 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
+
+from signal_run import signal_when_exists
 
 vesicle, work = sys.argv[1:3]
 study = ["convergence", "--levels", "0-1", "--reference-level", "2", "--t-end", "0.002",
@@ -56,15 +57,8 @@ if p.returncode != 0:
 
 killed = os.path.join(work, "study_victim")
 shutil.rmtree(killed, ignore_errors=True)
-p = subprocess.Popen([vesicle, *study, "--output", killed], stdout=subprocess.DEVNULL,
-                     stderr=subprocess.DEVNULL)
-progress = os.path.join(killed, "checkpoints", "study_000016.vrec")
-while not os.path.exists(progress):
-    if p.poll() is not None:
-        fail(f"the study ended before {progress} existed")
-    time.sleep(0.002)
-p.send_signal(signal.SIGKILL)
-p.wait()
+signal_when_exists([vesicle, *study, "--output", killed],
+                   os.path.join(killed, "checkpoints", "study_000016.vrec"), signal.SIGKILL)
 if os.path.exists(os.path.join(killed, "convergence.csv")):
     fail("the killed study wrote results")
 damaged = os.path.join(work, "study_damaged")

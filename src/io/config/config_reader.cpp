@@ -174,7 +174,7 @@ void apply_toml_text(Config& config, std::string_view text, const std::string& s
   config = std::move(updated);
 }
 
-void apply_toml_file(Config& config, const std::filesystem::path& file) {
+std::string read_config_file(const std::filesystem::path& file) {
   std::error_code ignored;
   VESICLE_CHECK(!std::filesystem::is_directory(file, ignored),
                 "cannot read configuration file '" << file.string() << "': it is a folder");
@@ -185,7 +185,11 @@ void apply_toml_file(Config& config, const std::filesystem::path& file) {
   contents << stream.rdbuf();
   VESICLE_CHECK(!stream.bad(), "cannot read configuration file '" << file.string()
                                                                   << "': " << std::strerror(errno));
-  apply_toml_text(config, contents.str(), file.string());
+  return contents.str();
+}
+
+void apply_toml_file(Config& config, const std::filesystem::path& file) {
+  apply_toml_text(config, read_config_file(file), file.string());
 }
 
 void apply_override(Config& config, std::string_view assignment) {

@@ -26,8 +26,11 @@ namespace vesicle {
 /// On an error `config` is left unchanged. Cross-key checks are not run here (see read_config).
 void apply_toml_text(Config& config, std::string_view text, const std::string& source);
 
-/// apply_toml_text on the contents of `file`; messages name `file` as given. Throws
-/// vesicle::Error "cannot read configuration file '<file>': <reason>" if it cannot be read.
+/// The contents of the configuration file `file`. Throws vesicle::Error "cannot read
+/// configuration file '<file>': <reason>" if it cannot be read.
+std::string read_config_file(const std::filesystem::path& file);
+
+/// apply_toml_text on read_config_file(file); messages name `file` as given.
 void apply_toml_file(Config& config, const std::filesystem::path& file);
 
 /// Applies one command-line override "key=value" (spaces around key and value are ignored).
