@@ -277,14 +277,17 @@ nlohmann::json bench_level(const BenchOptions& options, int level, const fs::pat
                level, mesh.n_triangles(), unknowns_flow, unknowns_ch, options.steps,
                setup.settings.tau);
   }
-  // Both runs start from the same initial state (one pre-relaxation).
+  // Both runs start from the same initial state (one pre-relaxation). The direct solvers
+  // factorize the flow matrix without the constraint rows they eliminate.
   std::optional<SimulationState> initial;
+  const Index factorized_flow =
+      unknowns_flow - SurfaceFlowStep::eliminable_constraints(setup.settings.model);
   const VariantRun fast = run_variant(setup, setup.settings.linear_solver, options.steps,
-                                      scratch / fmt::format("L{}-default", level), unknowns_flow,
-                                      unknowns_ch, initial);
+                                      scratch / fmt::format("L{}-default", level),
+                                      factorized_flow, unknowns_ch, initial);
   const VariantRun baseline = run_variant(setup, kBaselineSolver, options.steps,
                                           scratch / fmt::format("L{}-baseline", level),
-                                          unknowns_flow, unknowns_ch, initial);
+                                          factorized_flow, unknowns_ch, initial);
   nlohmann::json j;
   j["level"] = level;
   j["triangles"] = mesh.n_triangles();

@@ -9,6 +9,8 @@ add_library(vesicle_linalg STATIC
   sparse_lu_solver.cpp
   gmres_solver.cpp
   lagged_factorization_solver.cpp
+  bordered_matrix.cpp
+  bordered_solver.cpp
   make_linear_solver.cpp
 )
 # CHOLMOD: SuiteSparse 5 has no CMake files either; its header sits beside umfpack.h.

@@ -1,6 +1,7 @@
 #include "linalg/make_linear_solver.hpp"
 
 #include "common/error.hpp"
+#include "linalg/bordered_solver.hpp"
 #include "linalg/cholmod_solver.hpp"
 #include "linalg/lagged_factorization_solver.hpp"
 #include "linalg/mumps_solver.hpp"
@@ -14,19 +15,32 @@ std::vector<std::string> linear_solver_names() {
           "lagged_mumps", "cholmod"};
 }
 
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name) {
-  if (name == "umfpack") return std::make_unique<UmfpackSolver>();
-  if (name == "sparselu") return std::make_unique<SparseLuSolver>();
-  if (name == "mumps") return std::make_unique<MumpsSolver>();
-  if (name == "cholmod") return std::make_unique<CholmodSolver>();
-  if (name == "lagged_umfpack") {
-    return std::make_unique<LaggedFactorizationSolver>(std::make_shared<UmfpackSolver>());
-  }
-  if (name == "lagged_sparselu") {
-    return std::make_unique<LaggedFactorizationSolver>(std::make_shared<SparseLuSolver>());
-  }
-  if (name == "lagged_mumps") {
-    return std::make_unique<LaggedFactorizationSolver>(std::make_shared<MumpsSolver>());
+namespace {
+
+template <class Direct>
+std::unique_ptr<LinearSolver> direct_solver(int border) {
+  if (border > 0) return std::make_unique<BorderedSolver>(std::make_shared<Direct>(), border);
+  return std::make_unique<Direct>();
+}
+
+std::unique_ptr<LinearSolver> direct_solver(const std::string& name, int border) {
+  if (name == "umfpack") return direct_solver<UmfpackSolver>(border);
+  if (name == "sparselu") return direct_solver<SparseLuSolver>(border);
+  if (name == "mumps") return direct_solver<MumpsSolver>(border);
+  if (name == "cholmod") return direct_solver<CholmodSolver>(border);
+  return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int border) {
+  VESICLE_CHECK(border >= 0, "make_linear_solver: border must be >= 0, got " << border);
+  const std::string lagged = "lagged_";
+  const bool is_lagged = name.rfind(lagged, 0) == 0 && name != "lagged_cholmod";
+  if (auto direct = direct_solver(is_lagged ? name.substr(lagged.size()) : name, border)) {
+    if (!is_lagged) return direct;
+    return std::make_unique<LaggedFactorizationSolver>(
+        std::shared_ptr<LinearSolver>(std::move(direct)));
   }
   std::string valid;
   for (const auto& known : linear_solver_names()) valid += (valid.empty() ? "" : ", ") + known;

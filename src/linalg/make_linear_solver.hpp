@@ -14,7 +14,10 @@ namespace vesicle {
 /// solver).
 std::vector<std::string> linear_solver_names();
 
-/// A new, unanalyzed solver. Throws vesicle::Error for an unknown name, listing the valid ones.
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name);
+/// A new, unanalyzed solver. With border = k > 0 it is meant for bordered matrices with k
+/// trailing constraint rows and a nonsingular leading block (bordered_matrix.hpp): its direct
+/// factorizations are BorderedSolver's, which eliminate the border instead of factorizing its
+/// dense rows. Throws vesicle::Error for an unknown name, listing the valid ones.
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int border = 0);
 
 }  // namespace vesicle

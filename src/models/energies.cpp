@@ -1,6 +1,7 @@
 #include "models/energies.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "common/error.hpp"
 #include "geometry/element_sum.hpp"
@@ -17,6 +18,32 @@ void check_scalar(const SurfaceGeometry& geometry, const VecX& f, const char* wh
                      << " values, got " << f.size());
 }
 
+// The first-order geometry of element t at the quadrature points: read from the cache, or, with
+// GeometryCache::none, computed now (a surface that is only measured, such as the intermediate
+// surface of the energy split in time/simulation.cpp).
+class ElementPoints {
+ public:
+  ElementPoints(const SurfaceGeometry& geometry, Index t)
+      : geometry_(geometry), t_(t), cached_(geometry.cache() == GeometryCache::full) {
+    if (!cached_) X_ = geometry.element_nodes(t);
+  }
+  Real JxW(Index q) const {
+    return cached_ ? geometry_.at(t_, q).JxW : geometry_.surface_point(X_, q).JxW;
+  }
+  /// JxW and the surface gradients of the P2 shape functions at point q.
+  std::pair<Real, Eigen::Matrix<double, 3, 6>> JxW_and_grad_p2(Index q) const {
+    if (cached_) return {geometry_.at(t_, q).JxW, geometry_.at(t_, q).grad_p2};
+    const SurfacePoint p = geometry_.surface_point(X_, q);
+    return {p.JxW, surface_gradients<6>(p, geometry_.tables().p2_gradients[q].transpose())};
+  }
+
+ private:
+  const SurfaceGeometry& geometry_;
+  Index t_;
+  bool cached_;
+  ElementNodes X_;
+};
+
 }  // namespace
 
 Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
@@ -26,12 +53,13 @@ Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
   const Real eps = parameters.eps;
   return sum_over_elements(geometry, [&](Index t) {
     const auto phi_e = element_values(phi, geometry.mesh().p2_nodes(t));
+    const ElementPoints points(geometry, t);
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const auto [JxW, grad_p2] = points.JxW_and_grad_p2(q);
       const Real value = geometry.tables().p2_values[q].dot(phi_e);
-      const Vec3 grad = g.grad_p2 * phi_e;
-      sum += g.JxW * s * (0.5 * eps * grad.squaredNorm() + double_well(value) / eps);
+      const Vec3 grad = grad_p2 * phi_e;
+      sum += JxW * s * (0.5 * eps * grad.squaredNorm() + double_well(value) / eps);
     }
     return sum;
   });
@@ -45,12 +73,13 @@ Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const Vec
     const auto dofs = geometry.mesh().p2_nodes(t);
     const auto phi_e = element_values(phi, dofs);
     const auto H_e = element_values(H, dofs);
+    const ElementPoints points(geometry, t);
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const auto& N = geometry.tables().p2_values[q];
       const Real phi_q = N.dot(phi_e);
       const Real dH = N.dot(H_e) - parameters.H0.value(phi_q);
-      sum += geometry.at(t, q).JxW * 0.5 * parameters.k.value(phi_q) * dH * dH;
+      sum += points.JxW(q) * 0.5 * parameters.k.value(phi_q) * dH * dH;
     }
     return sum;
   });
@@ -66,13 +95,22 @@ Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u) {
     for (int a = 0; a < 6; ++a) {
       for (int c = 0; c < 3; ++c) u_e(a, c) = u[c * n + dofs[a]];
     }
+    const ElementPoints points(geometry, t);
     Real sum = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const Vec3 uq = u_e.transpose() * geometry.tables().p2_values[q];
-      sum += geometry.at(t, q).JxW * 0.5 * uq.squaredNorm();
+      sum += points.JxW(q) * 0.5 * uq.squaredNorm();
     }
     return sum;
   });
+}
+
+Real total_energy(const SurfaceGeometry& geometry, const SurfaceFields& fields,
+                  const ModelParameters& parameters) {
+  Real E = kinetic_energy(geometry, fields.u);
+  if (parameters.has_phase_field()) E += ginzburg_landau_energy(geometry, fields.phi, parameters);
+  if (fields.H.size()) E += helfrich_energy(geometry, fields.phi, fields.H, parameters);
+  return E;
 }
 
 Real integral(const SurfaceGeometry& geometry, const VecX& f) {

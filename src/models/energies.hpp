@@ -6,8 +6,12 @@
 // deterministic: per-element values are computed in parallel and added in element order.
 #include "geometry/surface_geometry.hpp"
 #include "models/model_parameters.hpp"
+#include "models/surface_fields.hpp"
 
 namespace vesicle {
+
+// E_GL, E_H, E_K and total_energy work in either GeometryCache mode; the other integrals need
+// GeometryCache::full.
 
 /// E_GL = int s~ (eps/2 |grad_S phi|^2 + W(phi)/eps), W(phi) = (phi^2 - 1)^2 / 4.
 Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
@@ -19,6 +23,11 @@ Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const Vec
 
 /// E_K = int |u|^2 / 2, u a component-blocked (P2)^3 field.
 Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u);
+
+/// E_K + E_GL + E_H of the fields on this surface, as measured in the diagnostics: E_GL only
+/// with a phase field, E_H only with a mean curvature unknown (fields.H not empty).
+Real total_energy(const SurfaceGeometry& geometry, const SurfaceFields& fields,
+                  const ModelParameters& parameters);
 
 /// int f for a scalar P2 field f.
 Real integral(const SurfaceGeometry& geometry, const VecX& f);

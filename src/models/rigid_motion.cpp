@@ -37,34 +37,39 @@ AreaAndCentroid area_and_centroid(const SurfaceGeometry& geometry) {
 
 }  // namespace
 
+Vec3 centroid(const SurfaceGeometry& geometry) { return area_and_centroid(geometry).centroid; }
+
+Eigen::MatrixXd momentum_functionals(const SurfaceGeometry& geometry) {
+  const TriangleMesh& mesh = geometry.mesh();
+  const Index n = mesh.n_p2_nodes();
+  const Vec3 c = centroid(geometry);
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(3 * n, 6);
+  // Element by element in order: the sums do not depend on the thread count.
+  for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    const auto dofs = mesh.p2_nodes(t);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const Vec3 r = g.x - c;
+      for (int a = 0; a < 6; ++a) {
+        const Real w = g.JxW * geometry.tables().p2_values[q][a];
+        for (int i = 0; i < 3; ++i) {
+          const Index row = i * n + dofs[a];
+          C(row, i) += w;
+          C.block<1, 3>(row, 3) += w * r.cross(Vec3::Unit(i)).transpose();
+        }
+      }
+    }
+  }
+  return C;
+}
+
 Momenta momenta(const SurfaceGeometry& geometry, const VecX& u) {
   const Index n = geometry.mesh().n_p2_nodes();
   VESICLE_CHECK(u.size() == 3 * n, "momenta: expected a blocked (P2)^3 field of " << 3 * n
                                                                                   << " values, got "
                                                                                   << u.size());
-  const Vec3 c = area_and_centroid(geometry).centroid;
-  using Vec6 = Eigen::Matrix<double, 6, 1>;
-  const Vec6 m = integrate<Vec6>(geometry, [&](Index t, Index q, const QuadraturePointGeometry& g) {
-    const Vec3 v = element_vectors(u, n, geometry.mesh().p2_nodes(t)).transpose() *
-                   geometry.tables().p2_values[q];
-    Vec6 r;
-    r << v, (g.x - c).cross(v);
-    return r;
-  });
+  const Eigen::Matrix<double, 6, 1> m = momentum_functionals(geometry).transpose() * u;
   return {m.head<3>(), m.tail<3>()};
-}
-
-RigidVelocity rigid_velocity(const SurfaceGeometry& geometry, const Momenta& m) {
-  const AreaAndCentroid s = area_and_centroid(geometry);
-  const Mat3 I = integrate<Mat3>(geometry, [&](Index, Index, const QuadraturePointGeometry& g) {
-    const Vec3 r = g.x - s.centroid;
-    return Mat3(r.squaredNorm() * Mat3::Identity() - r * r.transpose());
-  });
-  RigidVelocity v;
-  v.centre = s.centroid;
-  v.U = m.linear / s.area;
-  v.omega = I.ldlt().solve(m.angular);
-  return v;
 }
 
 }  // namespace vesicle

@@ -1,6 +1,5 @@
 #pragma once
-// Rigid-body motions of the surface: the momentum and angular momentum of a velocity field, and
-// the rigid velocity U + omega x (x - x_c) that carries given amounts of both. With gamma = 0
+// The momentum and angular momentum of a velocity field on the surface. With gamma = 0
 // both momenta are invariants of the continuous model (the forces are minus the gradient of a
 // translation- and rotation-invariant energy); the discrete forces have a net force and torque
 // of the size of the discretization error (tests/models/net_force_test.cpp).
@@ -14,18 +13,16 @@ struct Momenta {
   Vec3 angular = Vec3::Zero();
 };
 
-/// The momenta of a component-blocked (P2)^3 field u, by the geometry's quadrature.
+/// The centroid x_c = int x / |S| of the surface.
+Vec3 centroid(const SurfaceGeometry& geometry);
+
+/// The momenta as linear functionals of a component-blocked (P2)^3 field: the 3 n x 6 matrix C
+/// (n P2 nodes) with momenta(u) = C^T u, columns int u_j (j = 0, 1, 2), then
+/// int ((x - x_c) x u)_j, by the geometry's quadrature. The constraint matrix of the momentum
+/// constraints of the flow step.
+Eigen::MatrixXd momentum_functionals(const SurfaceGeometry& geometry);
+
+/// The momenta of a component-blocked (P2)^3 field u: C^T u with C = momentum_functionals.
 Momenta momenta(const SurfaceGeometry& geometry, const VecX& u);
-
-/// A rigid velocity field v(x) = U + omega x (x - centre).
-struct RigidVelocity {
-  Vec3 U = Vec3::Zero(), omega = Vec3::Zero(), centre = Vec3::Zero();
-  Vec3 at(const Vec3& x) const { return U + omega.cross(x - centre); }
-};
-
-/// The rigid velocity whose momenta are `m`: U = m.linear / |S| and omega = I^{-1} m.angular,
-/// I = int |r|^2 Id - r r^T (r = x - x_c) the inertia tensor of the surface. Its nodal P2
-/// interpolant has exactly these momenta: a linear function of x is exact on the P2 surface.
-RigidVelocity rigid_velocity(const SurfaceGeometry& geometry, const Momenta& m);
 
 }  // namespace vesicle

@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
+#include "linalg/bordered_matrix.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "models/material_functions.hpp"
 
@@ -121,7 +122,12 @@ SurfaceFlowStep::SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters
 
 Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
   const Index n2 = mesh.n_p2_nodes(), n1 = mesh.n_vertices();
-  return parameters.surface_moves() ? 7 * n2 + n1 : 4 * n2 + n1 + 1;
+  return parameters.surface_moves() ? 7 * n2 + n1 + eliminable_constraints(parameters)
+                                    : 4 * n2 + n1 + 1;
+}
+
+int SurfaceFlowStep::eliminable_constraints(const ModelParameters& parameters) {
+  return parameters.surface_moves() && parameters.conserve_momentum ? 6 : 0;
 }
 
 void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
@@ -244,32 +250,6 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
   });
 }
 
-// Holds the momenta of u^n on S^{n-1} at their target (FlowStepInput::momenta) by subtracting
-// the rigid velocity v that carries the excess: u^n - v and Y^n - tau v. For the translation
-// this is exactly the solution with a uniform Lagrange force: the step is Galilean invariant,
-// (c, 0, 0, tau c) with a constant c satisfies every row except the momentum rows, where it
-// gives (1/tau + gamma)(c, v) (grad_C c = 0, sigma(c) = 0, div_P c = 0, c.nu - c.nu = 0 in the
-// kinematic row), so p^n and H^n stay. The advection and mesh rows do see a rotation, so for it
-// this is a projection, off the multiplier solution by O(tau |omega|), omega the spin of one
-// step's net torque.
-void SurfaceFlowStep::conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& in,
-                                       FlowStepResult& result) const {
-  const Momenta after = momenta(geometry, result.u);
-  const Momenta excess{after.linear - in.momenta.linear, after.angular - in.momenta.angular};
-  const RigidVelocity v = rigid_velocity(geometry, excess);
-  const Index n2 = p2_.n_dofs();
-  const Points& x = geometry.nodes();
-  for (Index a = 0; a < n2; ++a) {
-    const Vec3 va = v.at(x.row(a).transpose());
-    for (int i = 0; i < 3; ++i) {
-      result.u[i * n2 + a] -= va[i];
-      result.Y[i * n2 + a] -= in.tau * va[i];
-    }
-  }
-  result.removed_momentum = excess.linear.norm();
-  result.removed_angular_momentum = excess.angular.norm();
-}
-
 FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
                                       const ElementColoring& coloring, const ShapeOperatorField& B,
                                       const FlowStepInput& input) {
@@ -284,31 +264,39 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
   // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
   VecX x = last_solution_;
   SolveStats stats;
+  const SparseMatrix& A = matrix_.matrix();
+  const bool constrained = !moving_ || eliminable_constraints(parameters_) > 0;
+  Eigen::MatrixXd C;  // the constraints C^T x = g on the rows of one field
+  VecX g;
   if (moving_) {
-    solver_->factorize(matrix_.matrix());
-    stats = solver_->solve(rhs_, x);
+    // Momentum and angular momentum of u^n held at their target: the multipliers are a uniform
+    // force and a torque density (the rows of C^T are their test functions).
+    if (constrained) {
+      C = momentum_functionals(geometry);
+      g.resize(6);
+      g << input.momenta.linear, input.momenta.angular;
+    }
   } else {
-    // Zero mean pressure by a Lagrange multiplier: [[A, c], [c^T, 0]], c = (0, (1, q), 0).
-    const SparseMatrix& A = matrix_.matrix();
-    const Index n = A.rows();
-    std::vector<Eigen::Triplet<double, Index>> entries;
-    entries.reserve(A.nonZeros() + 2 * p1_mass_.size());
-    for (Index col = 0; col < A.outerSize(); ++col) {
-      for (SparseMatrix::InnerIterator it(A, col); it; ++it) {
-        entries.emplace_back(it.row(), col, it.value());
-      }
-    }
-    const Index p0 = layout_.offset(kP);
-    for (Index i = 0; i < p1_mass_.size(); ++i) {
-      entries.emplace_back(p0 + i, n, p1_mass_[i]);
-      entries.emplace_back(n, p0 + i, p1_mass_[i]);
-    }
-    SparseMatrix augmented(n + 1, n + 1);
-    augmented.setFromTriplets(entries.begin(), entries.end());
-    VecX b = VecX::Zero(n + 1);
-    b.head(n) = rhs_;
-    solver_->factorize(augmented);
+    // Zero mean pressure: (p, 1) = 0.
+    C = p1_mass_;
+    g = VecX::Zero(1);
+  }
+  if (constrained) {
+    const Index first_row = layout_.offset(moving_ ? kU : kP);
+    VecX b(A.rows() + g.size());
+    b << rhs_, g;
+    solver_->factorize(bordered_matrix(A, first_row, C));
     stats = solver_->solve(b, x);
+    const VecX lambda = x.tail(g.size());
+    if (moving_) {
+      result.constraint_force = lambda.head<3>().norm();
+      result.constraint_torque = lambda.tail<3>().norm();
+      // The multipliers' force -C lambda does the work -lambda . C^T u^n = -lambda . g.
+      result.constraint_power = -lambda.dot(g);
+    }
+  } else {
+    solver_->factorize(A);
+    stats = solver_->solve(rhs_, x);
   }
   last_solution_ = x;
   result.solve_seconds = seconds_since(start);
@@ -321,7 +309,6 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
   if (moving_) {
     result.H = x.segment(layout_.offset(kH), layout_.field_size(kH));
     result.Y = x.segment(layout_.offset(kY), layout_.field_size(kY));
-    if (parameters_.conserve_momentum) conserve_momenta(geometry, input, result);
   } else {
     result.lambda = x.segment(layout_.offset(kLambda), layout_.field_size(kLambda));
   }

@@ -4,11 +4,12 @@
 // (Barrett-Garcke-Nuernberg redistribution), one linear system for (u, p, H, Y) on S^{n-1}.
 // On a stationary surface (MODEL.md 6) the same momentum and continuity equations are solved
 // with u.nu_h = 0 imposed by a P2 Lagrange multiplier lambda and the mean pressure fixed to zero.
-// On a moving surface the momentum and angular momentum of u^n change only by the friction
-// gamma, as in the continuous model, unless parameters.conserve_momentum is off: the discrete
-// forces have a net force and torque of the size of the discretization error
-// (net_force_test.cpp), and with gamma = 0 nothing else keeps the vesicle from accelerating and
-// spinning as a whole (docs/validation.md section 4).
+// On a moving surface with parameters.conserve_momentum, the momentum and the angular momentum
+// of u^n are constraints of the solve, held at the input's target by six Lagrange multipliers
+// (a bordered system), so that they change only by the friction gamma as in the continuous
+// model: the discrete forces have a net force and torque of the size of the discretization
+// error (net_force_test.cpp), and with gamma = 0 nothing else keeps the vesicle from
+// accelerating and spinning as a whole (docs/model.md).
 #include <memory>
 
 #include "assembly/element_coloring.hpp"
@@ -37,8 +38,10 @@ struct FlowStepInput {
 struct FlowStepResult {
   VecX u, p, H, Y;  ///< H and Y are empty on a stationary surface
   VecX lambda;      ///< normal-velocity multiplier (stationary surface only)
-  /// |momentum| and |angular momentum| that conserve_momentum removed (0 without it)
-  Real removed_momentum = 0, removed_angular_momentum = 0;
+  /// conserve_momentum: |lambda| of the multipliers of the momentum and of the angular momentum
+  /// constraints (the net force and torque they apply), and the power -lambda . g of their
+  /// forces on u^n (0 without the constraints)
+  Real constraint_force = 0, constraint_torque = 0, constraint_power = 0;
   int iterations = 0;
   Real relative_residual = 0;
   Real assembly_seconds = 0, solve_seconds = 0;
@@ -56,9 +59,14 @@ class SurfaceFlowStep {
 
   const BlockLayout& layout() const { return layout_; }
   /// Unknowns of the system solve() factorizes on `mesh`: 7 n_P2 + n_P1 (u, p, H, Y) on a
-  /// moving surface, 4 n_P2 + n_P1 + 1 (u, p, lambda and the mean-pressure multiplier) on a
-  /// stationary one.
+  /// moving surface, plus 6 momentum multipliers with conserve_momentum, 4 n_P2 + n_P1 + 1 (u,
+  /// p, lambda and the mean-pressure multiplier) on a stationary one.
   static Index system_size(const TriangleMesh& mesh, const ModelParameters& parameters);
+  /// The constraint rows at the end of the matrix solve() factorizes that a solver may
+  /// eliminate (make_linear_solver's border): the six momentum constraints on a moving surface
+  /// with conserve_momentum, else 0 (the stationary surface's zero-mean pressure row borders a
+  /// singular block, which must be factorized with it).
+  static int eliminable_constraints(const ModelParameters& parameters);
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
   const SparseMatrix& matrix() const { return matrix_.matrix(); }
   const VecX& rhs() const { return rhs_; }
@@ -66,8 +74,6 @@ class SurfaceFlowStep {
  private:
   void assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
                 const ShapeOperatorField& B, const FlowStepInput& input);
-  void conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& input,
-                        FlowStepResult& result) const;
 
   ModelParameters parameters_;
   bool moving_;

@@ -88,7 +88,6 @@ RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
       result.reason = StopReason::max_steps;
       break;
     }
-    const Real E_previous = simulation.diagnostics().E_total;
     if (!advance(simulation, controller, criteria.t_end, hooks, result)) break;
     const StepDiagnostics& d = simulation.diagnostics();
     output.record(simulation);
@@ -99,7 +98,7 @@ RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
       break;
     }
     if (d.E_K < criteria.kinetic_tolerance &&
-        std::abs(d.E_total - E_previous) / d.tau < criteria.energy_rate_tolerance) {
+        d.physical_energy_rate() < criteria.energy_rate_tolerance) {
       result.reason = StopReason::equilibrium;
       break;
     }

@@ -17,7 +17,9 @@ struct StopCriteria {
   Index max_steps = 0;            ///< stop after this many steps, 0 = no limit ("max_steps")
   Real K0 = -10;                  ///< critical time: first t with min K < K0 ("critical_time")
   Real kinetic_tolerance = 1e-10; ///< equilibrium: E_K below this ...
-  Real energy_rate_tolerance = 1e-8;  ///< ... and |E^n - E^{n-1}| / tau below this
+  /// ... and the energy rate of every physical stage of the step below this
+  /// (StepDiagnostics::physical_energy_rate: the node redistribution is not physics)
+  Real energy_rate_tolerance = 1e-8;
 };
 
 enum class StopReason { critical_time, equilibrium, end_time, max_steps, failure, interrupted };

@@ -7,9 +7,11 @@
 
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
+#include "geometry/nodal_normals.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/surface_folds.hpp"
+#include "models/energies.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/material_functions.hpp"
 
@@ -47,8 +49,9 @@ void Simulation::make_solvers() {
     cahn_hilliard_ = std::make_unique<CahnHilliardStep>(
         surface_.mesh, par, make_linear_solver(settings_.linear_solver));
   }
-  flow_ = std::make_unique<SurfaceFlowStep>(surface_.mesh, par,
-                                            make_linear_solver(settings_.linear_solver));
+  flow_ = std::make_unique<SurfaceFlowStep>(
+      surface_.mesh, par,
+      make_linear_solver(settings_.linear_solver, SurfaceFlowStep::eliminable_constraints(par)));
 }
 
 void Simulation::refresh_solvers() { make_solvers(); }
@@ -136,6 +139,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.tau = tau;
 
   SurfaceFields next = fields_;
+  const Real E_previous = diagnostics_.E_total;
   // (1) Cahn-Hilliard on S^{n-1}.
   if (cahn_hilliard_) {
     const CahnHilliardResult ch =
@@ -146,6 +150,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
     d.ch_assembly_s = ch.assembly_seconds;
     d.ch_solve_s = ch.solve_seconds;
   }
+  const Real E_after_ch = total_energy(*geometry_, next, par);  // H^{n-1}, u^{n-1}
   // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
   const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
@@ -154,19 +159,23 @@ const StepDiagnostics& Simulation::step(Real tau) {
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;
-  d.removed_momentum = flow.removed_momentum;
-  d.removed_angular_momentum = flow.removed_angular_momentum;
+  d.constraint_force = flow.constraint_force;
+  d.constraint_torque = flow.constraint_torque;
+  d.constraint_power = flow.constraint_power;
   d.flow_assembly_s = flow.assembly_seconds;
   d.flow_solve_s = flow.solve_seconds;
   measure_dissipation(*geometry_, next, par, d);
   check_finite(d, {{"phi", &next.phi}, {"mu", &next.mu}, {"u", &next.u}, {"p", &next.p},
                    {"H", &flow.H}, {"Y", &flow.Y}});
-  // (3) Move the nodes, (4) lift: nodal values are kept as they are.
+  const Real E_after_u = total_energy(*geometry_, next, par);  // H^{n-1}
   const bool moves = par.surface_moves();
+  if (moves) next.H = flow.H;
+  const Real E_after_flow = total_energy(*geometry_, next, par);
+  const Real E_after_normal = moves ? energy_after_normal_motion(next, tau, flow.Y, d) : E_after_flow;
+  // (3) Move the nodes, (4) lift: nodal values are kept as they are.
   try {
     const auto geometry_start = Clock::now();
     if (moves) {
-      next.H = flow.H;
       next.Y = flow.Y;
       geometry_->move_nodes(to_points(flow.Y));
       check_moved_mesh(d);
@@ -190,7 +199,12 @@ const StepDiagnostics& Simulation::step(Real tau) {
     throw;
   }
   w_ = moves ? VecX(next.u - next.Y / tau) : next.u;
-  d.energy_residual = (d.E_total - diagnostics_.E_total) / tau + d.dissipation;
+  d.energy_residual = (d.E_total - E_previous) / tau + d.dissipation;
+  d.E_rate_ch = (E_after_ch - E_previous) / tau;
+  d.E_rate_kinetic = (E_after_u - E_after_ch) / tau;
+  d.E_rate_curvature = (E_after_flow - E_after_u) / tau;
+  d.E_rate_normal = (E_after_normal - E_after_flow) / tau;
+  d.E_rate_redistribution = (d.E_total - E_after_normal) / tau;
   d.step_s = seconds_since(start);
   fields_ = std::move(next);
   momenta_ = target;
@@ -198,6 +212,17 @@ const StepDiagnostics& Simulation::step(Real tau) {
   t_ = d.t;
   ++step_;
   return diagnostics_;
+}
+
+Real Simulation::energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
+                                            StepDiagnostics& d) const {
+  const Points normals = nodal_normals(*geometry_);
+  const VecX u_normal = (to_points(next.u).array() * normals.array()).rowwise().sum();
+  const Points normal_update = normals.array().colwise() * (tau * u_normal).array();
+  d.max_redistribution = (to_points(Y) - normal_update).rowwise().norm().maxCoeff();
+  const SurfaceGeometry normally_moved(surface_.mesh, geometry_->nodes() + normal_update,
+                                       geometry_->rule(), GeometryCache::none);
+  return total_energy(normally_moved, next, settings_.model);
 }
 
 void Simulation::check_moved_mesh(const StepDiagnostics& d) const {

@@ -89,6 +89,10 @@ class Simulation {
  private:
   void make_solvers();
   void check_moved_mesh(const StepDiagnostics& d) const;
+  /// The energy split of step(): E_total of `next` on S^{n-1} with every node moved by
+  /// tau (u^n . n) n (n its nodal normal); sets d.max_redistribution from the update Y.
+  Real energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
+                                  StepDiagnostics& d) const;
 
   SurfaceMeshData surface_;
   SimulationSettings settings_;

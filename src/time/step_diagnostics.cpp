@@ -19,10 +19,15 @@ template <typename Diagnostics, typename F>
 void for_each_column(Diagnostics& d, F&& f) {
   f("step", d.step), f("t", d.t), f("tau", d.tau), f("E_K", d.E_K), f("E_GL", d.E_GL);
   f("E_H", d.E_H), f("E_total", d.E_total), f("dissipation", d.dissipation);
-  f("energy_residual", d.energy_residual), f("area", d.area), f("volume", d.volume);
+  f("energy_residual", d.energy_residual), f("E_rate_ch", d.E_rate_ch);
+  f("E_rate_kinetic", d.E_rate_kinetic), f("E_rate_curvature", d.E_rate_curvature);
+  f("E_rate_normal", d.E_rate_normal);
+  f("E_rate_redistribution", d.E_rate_redistribution), f("max_redistribution", d.max_redistribution);
+  f("area", d.area), f("volume", d.volume);
   f("phi_integral", d.phi_integral), f("div_u_l2", d.div_u_l2), f("u_normal_l2", d.u_normal_l2);
   f("momentum", d.momentum), f("angular_momentum", d.angular_momentum);
-  f("removed_momentum", d.removed_momentum), f("removed_angular_momentum", d.removed_angular_momentum);
+  f("constraint_force", d.constraint_force), f("constraint_torque", d.constraint_torque);
+  f("constraint_power", d.constraint_power);
   f("K_min", d.K_min), f("K_max", d.K_max), f("H_min", d.H_min), f("H_max", d.H_max);
   f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
   f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
@@ -33,6 +38,10 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("geometry_s", d.geometry_s), f("measure_s", d.measure_s), f("step_s", d.step_s);
 }
 }  // namespace
+
+Real StepDiagnostics::physical_energy_rate() const {
+  return std::max({std::abs(E_rate_ch), std::abs(E_rate_kinetic), std::abs(E_rate_normal)});
+}
 
 std::vector<std::string> StepDiagnostics::columns() {
   std::vector<std::string> names;

@@ -19,13 +19,25 @@ struct StepDiagnostics {
   Real E_K = 0, E_GL = 0, E_H = 0, E_total = 0;
   Real dissipation = 0;      ///< D^n = (2/Re)||sigma(u)||^2 + gamma ||u||^2 + m ||grad mu||^2
   Real energy_residual = 0;  ///< r^n = (E^n - E^{n-1})/tau + D^n (MODEL.md 3.3)
+  /// (E^n - E^{n-1})/tau split by the stages of the step, each the change of E_total over the
+  /// stage divided by tau (they add up to it), the results applied one after the other:
+  /// Cahn-Hilliard (phi^n on S^{n-1}), kinetic (u^n on S^{n-1}), curvature (H^n on S^{n-1}),
+  /// normal motion (every node moved by tau (u^n . n) n, n its nodal normal on S^{n-1}), and
+  /// redistribution (the rest of Y^n, to S^n: the tangential BGN motion, with the lift). The
+  /// node redistribution changes the discrete surface, not the shape it approximates; at rest it
+  /// is all that moves, and its effect on the energy is in the redistribution column and,
+  /// through H^n, in the curvature column.
+  Real E_rate_ch = 0, E_rate_kinetic = 0, E_rate_curvature = 0;
+  Real E_rate_normal = 0, E_rate_redistribution = 0;
+  Real max_redistribution = 0;  ///< max over the nodes of |Y^n - tau (u^n . n) n|
   Real area = 0, volume = 0, phi_integral = 0;
   Real div_u_l2 = 0;         ///< ||div_P u^n||_{L2(S^{n-1})}
   Real u_normal_l2 = 0;      ///< ||u^n . nu||_{L2(S^{n-1})}
   Real momentum = 0;         ///< |int u^n| on S^n
   Real angular_momentum = 0; ///< |int (x - x_c) cross u^n| on S^n, x_c its centroid
-  /// What conserve_momentum removed from u^n on S^{n-1} (rigid_motion.hpp)
-  Real removed_momentum = 0, removed_angular_momentum = 0;
+  /// conserve_momentum: the net force and torque of the momentum constraints of step n, and
+  /// the power of their forces on u^n (FlowStepResult)
+  Real constraint_force = 0, constraint_torque = 0, constraint_power = 0;
   Real K_min = 0, K_max = 0; ///< Gaussian curvature of B_h over the quadrature points
   Real H_min = 0, H_max = 0; ///< nodal values of the mean curvature unknown H_h
   Real trB_minus_H_l2 = 0;   ///< ||tr B_h - H_h||_{L2}
@@ -37,6 +49,9 @@ struct StepDiagnostics {
   /// B_h), the diagnostics of the new state, and the whole step.
   Real ch_assembly_s = 0, ch_solve_s = 0, flow_assembly_s = 0, flow_solve_s = 0;
   Real geometry_s = 0, measure_s = 0, step_s = 0;
+
+  /// The largest |E_rate| of the physical stages: Cahn-Hilliard, kinetic and normal motion.
+  Real physical_energy_rate() const;
 
   static std::vector<std::string> columns();
   std::vector<double> values() const;

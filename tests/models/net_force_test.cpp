@@ -2,8 +2,8 @@
 // the translation- and rotation-invariant energy E_GL + E_H, so in the continuous model it has no
 // net force or torque, and (with gamma = 0) momentum and angular momentum are conserved. The
 // discrete forces, tested with the rigid fields e_i and e_i x x, have a net force and torque
-// that vanish only under refinement; conserve_momentum removes what they would do to the
-// vesicle as a whole.
+// that vanish only under refinement; conserve_momentum holds the momenta by Lagrange multipliers
+// so that they cannot act on the vesicle as a whole.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,7 +72,7 @@ NetLoad net_load(const SurfaceFlowStep& flow, const SurfaceGeometry& geometry, c
   VecX x = VecX::Zero(flow.layout().size());
   x.segment(flow.layout().offset(2), n) = H;
   const VecX force = flow.rhs() - flow.matrix() * x;
-  const Vec3 c = rigid_velocity(geometry, {}).centre;
+  const Vec3 c = centroid(geometry);
   NetLoad load{Vec3::Zero(), Vec3::Zero()};
   for (Index a = 0; a < n; ++a) {
     const Vec3 f(force[a], force[n + a], force[2 * n + a]);
@@ -168,7 +168,23 @@ TEST(MomentumConservation, WithoutItTheStepGainsTheNetForce) {
   std::printf("momentum gained %.6e, tau F / (1 + gamma tau) %.6e\n", gained.norm(),
               expected.norm());
   EXPECT_LT((gained - expected).norm(), 1e-9 * expected.norm());
-  EXPECT_EQ(r.removed_momentum, 0.0);
+  EXPECT_EQ(r.constraint_force, 0.0);
+}
+
+// With the constraints, the same step from rest keeps int u^n = 0, so the momentum rows tested
+// with v = e_i read lambda_i |S| = F_i: the multiplier is the uniform force density that
+// cancels the net discrete force (F with the new H^n), and its power on u^n is zero.
+TEST(MomentumConservation, TheMultiplierCancelsTheNetForce) {
+  StepCase c;
+  const VecX zero = VecX::Zero(3 * c.s.n);
+  const FlowStepResult r = c.step(true, zero, zero);
+  const Vec3 F = net_load(*c.flow, c.s.geometry, r.H).F;
+  const Real area = c.s.geometry.area();
+  std::printf("|lambda| |S| %.9e, |F| %.9e, momentum %.2e\n", r.constraint_force * area,
+              F.norm(), momenta(c.s.geometry, r.u).linear.norm());
+  EXPECT_LT(std::abs(r.constraint_force * area - F.norm()), 1e-9 * F.norm());
+  EXPECT_LT(momenta(c.s.geometry, r.u).linear.norm(), 1e-12 * F.norm());
+  EXPECT_EQ(r.constraint_power, 0.0);
 }
 
 // The translation part of the correction is the Lagrange-multiplier solution because the step is
@@ -210,10 +226,6 @@ TEST(MomentumConservation, MomentaChangeOnlyByFriction) {
               eP, fP, eL, fL);
   EXPECT_LT(std::max(eP, eL), 1e-12);
   EXPECT_GT(std::min(fP, fL), 1e-6);  // the free step does change them: the test can fail
-  EXPECT_NEAR(held.removed_momentum, (drifted.linear - d * before.linear).norm(), 1e-12);
-  EXPECT_NEAR(held.removed_angular_momentum, (drifted.angular - d * before.angular).norm(), 1e-12);
-  // The correction is the rigid velocity that carries the excess: u and Y move together.
-  EXPECT_LT(relative(held.Y - free.Y, c.tau * (held.u - free.u)), 1e-12);
 }
 
 }  // namespace
