@@ -3,4 +3,5 @@ add_library(vesicle_assembly STATIC
   system_matrix.cpp
   scalar_forms.cpp
 )
-target_link_libraries(vesicle_assembly PUBLIC vesicle_geometry vesicle_linalg)
+# assembly includes geometry, fe, mesh and common only (docs/architecture.md); models brings linalg.
+target_link_libraries(vesicle_assembly PUBLIC vesicle_geometry)

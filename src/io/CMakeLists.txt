@@ -1,3 +1,18 @@
+# io/config: typed configuration keys and the TOML reader; uses only common (docs/architecture.md).
+add_library(vesicle_config STATIC
+  config/config_value.cpp
+  config/value_range.cpp
+  config/suggestion.cpp
+  config/config_schema.cpp
+  config/config.cpp
+  config/config_reader.cpp
+  config/config_writer.cpp
+  config/config_reference.cpp
+)
+target_link_libraries(vesicle_config PUBLIC vesicle_common tomlplusplus::tomlplusplus)
+
+# io: mesh readers and output writers; uses mesh and common. It carries config/ along (a
+# folder includes its own subfolders), so linking vesicle_io gives the configuration too.
 add_library(vesicle_io STATIC
   # mesh readers
   line_reader.cpp
@@ -7,15 +22,6 @@ add_library(vesicle_io STATIC
   obj_reader.cpp
   ply_reader.cpp
   mesh_reader.cpp
-  # configuration
-  config/config_value.cpp
-  config/value_range.cpp
-  config/suggestion.cpp
-  config/config_schema.cpp
-  config/config.cpp
-  config/config_reader.cpp
-  config/config_writer.cpp
-  config/config_reference.cpp
   # output
   atomic_file.cpp
   csv_writer.cpp
@@ -23,6 +29,5 @@ add_library(vesicle_io STATIC
   vtk_writer.cpp
   record_file.cpp
 )
-target_link_libraries(vesicle_io PUBLIC vesicle_mesh)
-target_link_libraries(vesicle_io PUBLIC tomlplusplus::tomlplusplus)
+target_link_libraries(vesicle_io PUBLIC vesicle_mesh vesicle_config)
 target_link_libraries(vesicle_io PRIVATE ZLIB::ZLIB)

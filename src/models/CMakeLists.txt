@@ -7,4 +7,4 @@ add_library(vesicle_models STATIC
   rigid_motion.cpp
   initial_conditions.cpp
 )
-target_link_libraries(vesicle_models PUBLIC vesicle_assembly)
+target_link_libraries(vesicle_models PUBLIC vesicle_assembly vesicle_linalg)
