@@ -40,6 +40,8 @@ constexpr Real kTau = 1e-3;
 /// solve() times its assembly alone.
 class RecordingSolver final : public LinearSolver {
  public:
+  /// border: the constraint rows the MUMPS factorization eliminates (make_linear_solver)
+  explicit RecordingSolver(int border = 0) : mumps_(make_linear_solver("mumps", border)) {}
   void analyze(const SparseMatrix& A) override { mumps_->analyze(A); }
   void factorize(const SparseMatrix& A) override {
     if (!recording) return;
@@ -63,7 +65,7 @@ class RecordingSolver final : public LinearSolver {
   std::vector<VecX> rhs, solutions;
 
  private:
-  std::unique_ptr<LinearSolver> mumps_ = make_linear_solver("mumps");
+  std::unique_ptr<LinearSolver> mumps_;
 };
 
 /// The surface, the fields and the systems of steps 1 and 2 of one level.
@@ -77,7 +79,8 @@ struct Level {
     const Index n = surface.mesh.n_p2_nodes();
     B = std::make_unique<ShapeOperatorField>(geometry, coloring, parameters.shape_operator);
     auto ch_solver = std::make_unique<RecordingSolver>();
-    auto flow_solver = std::make_unique<RecordingSolver>();
+    auto flow_solver =
+        std::make_unique<RecordingSolver>(SurfaceFlowStep::eliminable_constraints(parameters));
     ch = &*ch_solver;
     flow = &*flow_solver;
     cahn_hilliard = std::make_unique<CahnHilliardStep>(surface.mesh, parameters,

@@ -76,7 +76,7 @@ ConfigSchema make_simulation_schema() {
   s.declare_boolean("gl_normal_force", true,
                     "include the Ginzburg-Landau normal force in b_N (MODEL.md 3.3 (b)); false = the paper's printed Problem 4");
   s.declare_boolean("conserve_momentum", true,
-                    "on a moving surface, subtract after each flow step the rigid velocity that keeps momentum and angular momentum at their initial values decayed by friction, as in the continuous model: the discrete forces have a net force and torque of discretization size that accelerate and spin the whole vesicle (docs/model.md); false = the paper's scheme");
+                    "on a moving surface, hold momentum and angular momentum at their initial values decayed by friction, as in the continuous model, by six Lagrange multipliers in the flow solve: the discrete forces have a net force and torque of discretization size that accelerate and spin the whole vesicle (docs/model.md); false = the paper's scheme");
   s.declare_choice ("shape_operator", "projected_normal", {"p2_map", "projected_normal"},
                     "B_h from the P2 map's second derivatives, or -P grad of the L2-projected P2 normal (MODEL.md 3.3)");
   s.declare_integer("quadrature_degree", 8, R::closed(1, 17),  "", "exact degree of the triangle quadrature rule (>= 8 advised, MODEL.md 3.1)");

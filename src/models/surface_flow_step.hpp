@@ -48,7 +48,9 @@ struct FlowStepResult {
 };
 
 /// Owns the block layout, the fixed sparsity pattern and the solver of the flow system of one
-/// mesh (the mesh must outlive it). Each solve() assembles on the given surface geometry.
+/// mesh (the mesh must outlive it). Each solve() assembles on the given surface geometry. The
+/// solver should eliminate the eliminable_constraints() (make_linear_solver(name, border)): a
+/// plain sparse direct solver factorizes their dense rows, at a cost that grows much faster.
 class SurfaceFlowStep {
  public:
   SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters& parameters,

@@ -17,6 +17,7 @@
 #include "models/cahn_hilliard_step.hpp"
 #include "models/rigid_motion.hpp"
 #include "models/surface_flow_step.hpp"
+#include "flow_solver.hpp"
 
 namespace vesicle {
 namespace {
@@ -84,7 +85,7 @@ NetLoad net_load(const SurfaceFlowStep& flow, const SurfaceGeometry& geometry, c
 
 NetLoad net_load(const ForceState& s, const ModelParameters& par) {
   const VecX zero = VecX::Zero(3 * s.n);
-  SurfaceFlowStep flow(s.data.mesh, par, make_linear_solver("umfpack"));
+  SurfaceFlowStep flow(s.data.mesh, par, testing::flow_solver(par));
   flow.solve(s.geometry, s.coloring, s.B, {&s.phi, &s.mu, &zero, &zero, 1.0});
   return net_load(flow, s.geometry, s.H);
 }
@@ -148,7 +149,7 @@ struct StepCase {
   FlowStepResult step(bool conserve, const VecX& u_old, const VecX& w, const Momenta& target = {}) {
     ModelParameters p = par;
     p.conserve_momentum = conserve;
-    flow = std::make_unique<SurfaceFlowStep>(s.data.mesh, p, make_linear_solver("umfpack"));
+    flow = std::make_unique<SurfaceFlowStep>(s.data.mesh, p, testing::flow_solver(p));
     return flow->solve(s.geometry, s.coloring, s.B, {&s.phi, &s.mu, &u_old, &w, tau, target});
   }
   ModelParameters par;

@@ -13,6 +13,7 @@
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/material_functions.hpp"
+#include "flow_solver.hpp"
 
 namespace vesicle {
 namespace {
@@ -63,7 +64,7 @@ TEST(SurfaceFlowStep, SphereWithConstantPhaseIsAnEquilibrium) {
     const VecX phi = VecX::Constant(s.n2(), c);
     const VecX mu = VecX::Constant(s.n2(), par.s_tilde() * double_well_derivative(c) / par.eps);
     const VecX zero = VecX::Zero(3 * s.n2());
-    SurfaceFlowStep step(s.data.mesh, par, make_linear_solver("umfpack"));
+    SurfaceFlowStep step(s.data.mesh, par, testing::flow_solver(par));
     const ShapeOperatorField B(s.geometry, s.coloring, par.shape_operator);
     const FlowStepResult r = step.solve(s.geometry, s.coloring, B, {&phi, &mu, &zero, &zero, 1e-3});
     const Real p_exact = par.s_tilde() * double_well(c) / par.eps;
@@ -100,7 +101,7 @@ TEST_P(RigidRotation, IsKeptOnTheStationarySphere) {
   }
   const VecX u0 = u;
   const VecX phi = VecX::Zero(n), mu = VecX::Zero(n);
-  SurfaceFlowStep step(s.data.mesh, par, make_linear_solver("umfpack"));
+  SurfaceFlowStep step(s.data.mesh, par, testing::flow_solver(par));
   const ShapeOperatorField B(s.geometry, s.coloring, par.shape_operator);
   FlowStepResult r;
   const int steps = 10;
