@@ -49,18 +49,15 @@
 #include <klu.h>
 #include <umfpack.h>
 
-#include "assembly/element_coloring.hpp"
 #include "common/error.hpp"
-#include "fe/quadrature.hpp"
-#include "geometry/surface_geometry.hpp"
 #include "linalg/direct_solver.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/cahn_hilliard_step.hpp"
+#include "models/discrete_surface.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/model_parameters.hpp"
-#include "models/shape_operator.hpp"
 #include "models/surface_flow_step.hpp"
 
 namespace vesicle {
@@ -131,27 +128,23 @@ struct LevelSystems {
 
 LevelSystems build_systems(int level) {
   const auto start = Clock::now();
-  const SurfaceMeshData surface = make_icosphere(level);
   const ModelParameters par;  // defaults: Re 3, k 0.02, eps 0.02, ...
   const Real tau = 1e-3;
-  SurfaceGeometry geometry(surface.mesh, surface.nodes, triangle_quadrature(8));
-  const ElementColoring coloring(surface.mesh);
-  const Real h = mesh_quality(surface.mesh, geometry.nodes()).max_edge_length;
-  const MeshRelaxation relaxed = relax_mesh(geometry, coloring, 1e-5 * h, /*max_iterations=*/1);
-  const Index n = surface.mesh.n_p2_nodes();
-  const VecX phi_old = phi0(geometry.nodes(), 100.0);
+  DiscreteSurface surface(make_icosphere(level), triangle_quadrature(8), par.shape_operator);
+  const Real h = mesh_quality(surface.mesh(), surface.geometry().nodes()).max_edge_length;
+  const MeshRelaxation relaxed = relax_mesh(surface, 1e-5 * h, /*max_iterations=*/1);
+  const Index n = surface.mesh().n_p2_nodes();
+  const VecX phi_old = phi0(surface.geometry().nodes(), 100.0);
   const VecX zero_vector = VecX::Zero(3 * n);  // u^0 = w^0 = 0
-  const ShapeOperatorField B(geometry, coloring, par.shape_operator);
 
   LevelSystems systems;
-  CahnHilliardStep cahn_hilliard(surface.mesh, par, make_linear_solver("umfpack"));
-  const CahnHilliardResult ch =
-      cahn_hilliard.solve(geometry, coloring, B, phi_old, relaxed.H, zero_vector, tau);
+  CahnHilliardStep cahn_hilliard(surface, par, make_linear_solver("umfpack"));
+  const CahnHilliardResult ch = cahn_hilliard.solve(phi_old, relaxed.H, zero_vector, tau);
   systems.cahn_hilliard = {cahn_hilliard.matrix(), cahn_hilliard.rhs(),
                            node_of_unknowns(cahn_hilliard.layout())};
 
-  SurfaceFlowStep flow(surface.mesh, par, std::make_unique<AssembleOnlySolver>());
-  flow.solve(geometry, coloring, B, {&ch.phi, &ch.mu, &zero_vector, &zero_vector, tau});
+  SurfaceFlowStep flow(surface, par, std::make_unique<AssembleOnlySolver>());
+  flow.solve({&ch.phi, &ch.mu, &zero_vector, &zero_vector, tau});
   systems.flow = {flow.matrix(), flow.rhs(), node_of_unknowns(flow.layout())};
   systems.flow.A.makeCompressed();
   systems.cahn_hilliard.A.makeCompressed();

@@ -1,7 +1,7 @@
 // The kernels of one time step of the full model (MODEL.md 3.4) on icosphere levels 3 and 4,
 // each timed alone on the systems of the first two steps of the default example (phi0,
 // Re 3, k 0.02, tau 1e-3; shortcut: one pre-relaxation iteration instead of up to 100):
-//   geometry/L<l>            move all P2 nodes (SurfaceGeometry::move_nodes, the per-quadrature-
+//   geometry/L<l>            move all P2 nodes (DiscreteSurface::move_nodes: the per-quadrature-
 //                            point cache) and update the projected-normal shape operator
 //   cahn_hilliard_assembly/L<l>, flow_assembly/L<l>   one assembly of each step system
 //   <system>_solve/L<l>/fresh   one numeric MUMPS factorization (analysis reused) + solve
@@ -17,16 +17,13 @@
 #include <memory>
 #include <string>
 
-#include "assembly/element_coloring.hpp"
 #include "common/stopwatch.hpp"
-#include "fe/quadrature.hpp"
-#include "geometry/surface_geometry.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/cahn_hilliard_step.hpp"
+#include "models/discrete_surface.hpp"
 #include "models/initial_conditions.hpp"
-#include "models/shape_operator.hpp"
 #include "models/surface_fields.hpp"
 #include "models/surface_flow_step.hpp"
 
@@ -69,35 +66,29 @@ class RecordingSolver final : public LinearSolver {
 /// The surface, the fields and the systems of steps 1 and 2 of one level.
 struct Level {
   explicit Level(int level)
-      : surface(make_icosphere(level)),
-        geometry(surface.mesh, surface.nodes, triangle_quadrature(8)),
-        coloring(surface.mesh) {
-    const Real h = mesh_quality(surface.mesh, geometry.nodes()).max_edge_length;
-    const MeshRelaxation relaxed = relax_mesh(geometry, coloring, 1e-5 * h, 1);
-    const Index n = surface.mesh.n_p2_nodes();
-    B = std::make_unique<ShapeOperatorField>(geometry, coloring, parameters.shape_operator);
+      : surface(make_icosphere(level), triangle_quadrature(8), parameters.shape_operator) {
+    const Real h = mesh_quality(surface.mesh(), surface.geometry().nodes()).max_edge_length;
+    const MeshRelaxation relaxed = relax_mesh(surface, 1e-5 * h, 1);
+    const Index n = surface.mesh().n_p2_nodes();
     auto ch_solver = std::make_unique<RecordingSolver>();
     auto flow_solver = std::make_unique<RecordingSolver>();
     ch = &*ch_solver;
     flow = &*flow_solver;
-    cahn_hilliard = std::make_unique<CahnHilliardStep>(surface.mesh, parameters,
-                                                       std::move(ch_solver));
-    flow_step = std::make_unique<SurfaceFlowStep>(surface.mesh, parameters,
-                                                  std::move(flow_solver));
-    phi = phi0(geometry.nodes(), 100.0);
+    cahn_hilliard =
+        std::make_unique<CahnHilliardStep>(surface, parameters, std::move(ch_solver));
+    flow_step = std::make_unique<SurfaceFlowStep>(surface, parameters, std::move(flow_solver));
+    phi = phi0(surface.geometry().nodes(), 100.0);
     H = relaxed.H;
     u = VecX::Zero(3 * n);
     w = VecX::Zero(3 * n);
     for (int step = 0; step < 2; ++step) {
-      const CahnHilliardResult c = cahn_hilliard->solve(geometry, coloring, *B, phi, H, w, kTau);
+      const CahnHilliardResult c = cahn_hilliard->solve(phi, H, w, kTau);
       phi = c.phi;
       mu = c.mu;
-      const FlowStepResult f = flow_step->solve(geometry, coloring, *B, {&phi, &mu, &u, &w, kTau});
+      const FlowStepResult f = flow_step->solve({&phi, &mu, &u, &w, kTau});
       Y = f.Y;
-      if (step == 0) {  // the step-2 systems live on S^1; the geometry stays there
-        geometry.move_nodes(to_points(f.Y));
-        B->update(geometry, coloring);
-      }
+      // The step-2 systems live on S^1; the surface stays there.
+      if (step == 0) surface.move_nodes(to_points(f.Y));
       H = f.H;
       w = f.u - f.Y / kTau;
       u = f.u;
@@ -107,10 +98,7 @@ struct Level {
   }
 
   ModelParameters parameters;  // the defaults are the default example's
-  SurfaceMeshData surface;
-  SurfaceGeometry geometry;
-  ElementColoring coloring;
-  std::unique_ptr<ShapeOperatorField> B;
+  DiscreteSurface surface;
   std::unique_ptr<CahnHilliardStep> cahn_hilliard;
   std::unique_ptr<SurfaceFlowStep> flow_step;
   RecordingSolver* ch = nullptr;
@@ -130,32 +118,30 @@ void geometry_update(benchmark::State& state, int l) {
   Points Y = to_points(s.Y);
   for (auto _ : state) {
     const auto start = Clock::now();
-    s.geometry.move_nodes(Y);
-    s.B->update(s.geometry, s.coloring);
+    s.surface.move_nodes(Y);
+    s.surface.shape_operator();  // B_h is refreshed on its first use after the move
     state.SetIterationTime(seconds_since(start));
     Y = -Y;  // back and forth between S^1 and S^2
   }
-  state.counters["elements"] = static_cast<double>(s.geometry.n_elements());
+  state.counters["elements"] = static_cast<double>(s.surface.geometry().n_elements());
 }
 
 void cahn_hilliard_assembly(benchmark::State& state, int l) {
   Level& s = level(l);
   for (auto _ : state) {
-    const CahnHilliardResult r =
-        s.cahn_hilliard->solve(s.geometry, s.coloring, *s.B, s.phi, s.H, s.w, kTau);
+    const CahnHilliardResult r = s.cahn_hilliard->solve(s.phi, s.H, s.w, kTau);
     state.SetIterationTime(r.assembly_seconds);
   }
-  state.counters["elements"] = static_cast<double>(s.geometry.n_elements());
+  state.counters["elements"] = static_cast<double>(s.surface.geometry().n_elements());
 }
 
 void flow_assembly(benchmark::State& state, int l) {
   Level& s = level(l);
   for (auto _ : state) {
-    const FlowStepResult r =
-        s.flow_step->solve(s.geometry, s.coloring, *s.B, {&s.phi, &s.mu, &s.u, &s.w, kTau});
+    const FlowStepResult r = s.flow_step->solve({&s.phi, &s.mu, &s.u, &s.w, kTau});
     state.SetIterationTime(r.assembly_seconds);
   }
-  state.counters["elements"] = static_cast<double>(s.geometry.n_elements());
+  state.counters["elements"] = static_cast<double>(s.surface.geometry().n_elements());
 }
 
 /// Solves system 2 of `recorded`: fresh (a numeric factorization of it) or lagged (GMRES with

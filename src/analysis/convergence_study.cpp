@@ -27,7 +27,7 @@ struct Snapshot {
 };
 
 Snapshot snapshot(const Simulation& s) {
-  return {to_blocked(s.geometry().nodes()), s.fields().u, s.fields().phi,
+  return {to_blocked(s.surface().geometry().nodes()), s.fields().u, s.fields().phi,
           s.diagnostics().E_total};
 }
 
@@ -65,7 +65,7 @@ LevelErrors run_level(const ConvergenceStudySettings& c, const SimulationSetting
   Real area0 = 0, wall_before = 0;
   if (start_at.resume) {
     const StudyResumePoint& r = *start_at.resume;
-    check_checkpoint_mesh(r.checkpoint, simulation.mesh(), c.directory);
+    check_checkpoint_mesh(r.checkpoint, simulation.surface().mesh(), c.directory);
     simulation.restore(r.checkpoint.state);
     area0 = r.progress.area0;
     e.e_A = r.progress.e_A;

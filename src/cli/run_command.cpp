@@ -202,13 +202,14 @@ void run(const RunOptions& options) {
   TimeStepController controller(setup.time_step);
   if (!options.quiet) {
     fmt::print("vesicle run: {} triangles, {} P2 nodes, tau = {}{}, to t = {} (output in {})\n",
-               simulation.mesh().n_triangles(), simulation.mesh().n_p2_nodes(),
+               simulation.surface().mesh().n_triangles(),
+               simulation.surface().mesh().n_p2_nodes(),
                setup.settings.tau, setup.time_step.adaptive ? " (adaptive)" : "",
                setup.stop.t_end, dir.string());
   }
   std::optional<SimulationOutput> output;
   if (checkpoint) {
-    check_checkpoint_mesh(*checkpoint, simulation.mesh(), dir);
+    check_checkpoint_mesh(*checkpoint, simulation.surface().mesh(), dir);
     simulation.restore(checkpoint->state);
     controller.restore(checkpoint->controller);
     output.emplace(SimulationOutput::resume(dir, setup.output_interval, simulation));

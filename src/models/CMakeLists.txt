@@ -1,5 +1,6 @@
 add_library(vesicle_models STATIC
   laplace_beltrami_problem.cpp
+  discrete_surface.cpp
   shape_operator.cpp
   surface_flow_step.cpp
   cahn_hilliard_step.cpp

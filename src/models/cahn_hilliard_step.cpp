@@ -33,12 +33,18 @@ std::vector<BlockCoupling> ch_couplings(const BlockLayout& layout) {
 
 }  // namespace
 
-CahnHilliardStep::CahnHilliardStep(const TriangleMesh& mesh, const ModelParameters& parameters,
+CahnHilliardStep::System::System(const TriangleMesh& mesh)
+    : p2(mesh, LagrangeOrder::P2),
+      layout({{"phi", &p2, 1}, {"mu", &p2, 1}}),
+      matrix(layout, ch_couplings(layout)) {}
+
+CahnHilliardStep::CahnHilliardStep(const DiscreteSurface& surface,
+                                   const ModelParameters& parameters,
                                    std::unique_ptr<LinearSolver> solver)
-    : parameters_(parameters),
-      p2_(mesh, LagrangeOrder::P2),
-      layout_({{"phi", &p2_, 1}, {"mu", &p2_, 1}}),
-      matrix_(layout_, ch_couplings(layout_)),
+    : surface_(&surface),
+      parameters_(parameters),
+      system_(std::make_unique<System>(surface.mesh())),
+      topology_revision_(surface.topology_revision()),
       solver_(std::move(solver)) {
   VESICLE_CHECK(solver_ != nullptr, "Cahn-Hilliard step needs a linear solver");
   VESICLE_CHECK(parameters_.eps > 0,
@@ -47,24 +53,35 @@ CahnHilliardStep::CahnHilliardStep(const TriangleMesh& mesh, const ModelParamete
                                         << parameters_.m);
 }
 
-void CahnHilliardStep::assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
-                                const VecX& phi_old, const VecX& H_old, const VecX& w,
+void CahnHilliardStep::follow_topology() {
+  if (surface_->topology_revision() == topology_revision_) return;
+  system_ = std::make_unique<System>(surface_->mesh());
+  topology_revision_ = surface_->topology_revision();
+  pattern_analyzed_ = false;
+  last_solution_.resize(0);
+}
+
+void CahnHilliardStep::assemble(const VecX& phi_old, const VecX& H_old, const VecX& w,
                                 Real tau) {
   const ModelParameters& par = parameters_;
-  const Index n2 = p2_.n_dofs();
+  const SurfaceGeometry& geometry = surface_->geometry();
+  const ScalarSpace& p2 = system_->p2;
+  const BlockLayout& layout = system_->layout;
+  SystemMatrix& matrix = system_->matrix;
+  const Index n2 = p2.n_dofs();
   const Real s = par.s_tilde();
   const Real eps = par.eps;
   const Real tau_m = tau * par.m;
   const bool bending = H_old.size() > 0;
   const bool flow = w.size() > 0;
-  const std::vector<BlockCoupling> couplings = ch_couplings(layout_);
-  matrix_.set_zero();
-  rhs_ = VecX::Zero(layout_.size());
+  const std::vector<BlockCoupling> couplings = ch_couplings(layout);
+  matrix.set_zero();
+  rhs_ = VecX::Zero(layout.size());
 
-  for_each_element(coloring, [&](Index t) {
+  for_each_element(surface_->coloring(), [&](Index t) {
     LocalMatrix L = LocalMatrix::Zero();
     LocalVector r = LocalVector::Zero();
-    const auto dofs = p2_.element_dofs(t);
+    const auto dofs = p2.element_dofs(t);
     const auto phi_e = element_values(phi_old, dofs);
     Eigen::Matrix<double, 6, 1> H_e = Eigen::Matrix<double, 6, 1>::Zero();
     if (bending) H_e = element_values(H_old, dofs);
@@ -107,26 +124,20 @@ void CahnHilliardStep::assemble(const SurfaceGeometry& geometry, const ElementCo
       }
     }
     for (const BlockCoupling& c : couplings) {
-      matrix_.add(t, c.row_field, 0, c.col_field, 0,
+      matrix.add(t, c.row_field, 0, c.col_field, 0,
                   L.block<6, 6>(6 * c.row_field, 6 * c.col_field));
     }
     for (int a = 0; a < 6; ++a) {
-      rhs_[layout_.global(kPhi, 0, dofs[a])] += r[lphi(a)];
-      rhs_[layout_.global(kMu, 0, dofs[a])] += r[lmu(a)];
+      rhs_[layout.global(kPhi, 0, dofs[a])] += r[lphi(a)];
+      rhs_[layout.global(kMu, 0, dofs[a])] += r[lmu(a)];
     }
   });
 }
 
-CahnHilliardResult CahnHilliardStep::solve(const SurfaceGeometry& geometry,
-                                           const ElementColoring& coloring,
-                                           const ShapeOperatorField& /*B: unused*/,
-                                           const VecX& phi_old, const VecX& H_old, const VecX& w,
+CahnHilliardResult CahnHilliardStep::solve(const VecX& phi_old, const VecX& H_old, const VecX& w,
                                            Real tau) {
-  const Index n2 = p2_.n_dofs();
-  VESICLE_CHECK(geometry.mesh().n_p2_nodes() == n2 &&
-                    geometry.mesh().n_triangles() == p2_.mesh().n_triangles(),
-                "Cahn-Hilliard step: geometry on a different mesh ("
-                    << geometry.mesh().n_p2_nodes() << " P2 nodes, expected " << n2 << ")");
+  follow_topology();
+  const Index n2 = system_->p2.n_dofs();
   VESICLE_CHECK(tau > 0, "Cahn-Hilliard step: tau must be > 0, got " << tau);
   VESICLE_CHECK(phi_old.size() == n2,
                 "Cahn-Hilliard step: phi_old has " << phi_old.size() << " values, expected " << n2);
@@ -139,11 +150,15 @@ CahnHilliardResult CahnHilliardStep::solve(const SurfaceGeometry& geometry,
                                              << " (or 0 for w = 0)");
   CahnHilliardResult result;
   auto start = Clock::now();
-  assemble(geometry, coloring, phi_old, H_old, w, tau);
+  assemble(phi_old, H_old, w, tau);
   result.assembly_seconds = seconds_since(start);
 
   start = Clock::now();
-  solver_->factorize(matrix_.matrix());
+  const SparseMatrix& A = system_->matrix.matrix();
+  // A new pattern gets a new symbolic analysis (of the assembled values: MUMPS scales with them).
+  if (!pattern_analyzed_) solver_->analyze(A);
+  pattern_analyzed_ = true;
+  solver_->factorize(A);
   // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
   VecX x = last_solution_;
   const SolveStats stats = solver_->solve(rhs_, x);
@@ -152,8 +167,8 @@ CahnHilliardResult CahnHilliardStep::solve(const SurfaceGeometry& geometry,
   result.iterations = stats.iterations;
   result.relative_residual = stats.relative_residual;
   VESICLE_CHECK(x.allFinite(), "Cahn-Hilliard step: the solution contains NaN or Inf");
-  result.phi = x.segment(layout_.offset(kPhi), n2);
-  result.mu = x.segment(layout_.offset(kMu), n2);
+  result.phi = x.segment(system_->layout.offset(kPhi), n2);
+  result.mu = x.segment(system_->layout.offset(kMu), n2);
   return result;
 }
 

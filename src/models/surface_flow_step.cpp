@@ -106,17 +106,31 @@ BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1, bool movin
 
 }  // namespace
 
-SurfaceFlowStep::SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters& parameters,
+SurfaceFlowStep::System::System(const TriangleMesh& mesh, bool moving)
+    : p2(mesh, LagrangeOrder::P2),
+      p1(mesh, LagrangeOrder::P1),
+      layout(make_layout(p2, p1, moving)),
+      couplings(flow_couplings(layout, moving)),
+      matrix(layout, couplings) {}
+
+SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
+                                 const ModelParameters& parameters,
                                  std::unique_ptr<LinearSolver> solver)
-    : parameters_(parameters),
+    : surface_(&surface),
+      parameters_(parameters),
       moving_(parameters.surface_moves()),
-      p2_(mesh, LagrangeOrder::P2),
-      p1_(mesh, LagrangeOrder::P1),
-      layout_(make_layout(p2_, p1_, moving_)),
-      couplings_(flow_couplings(layout_, moving_)),
-      matrix_(layout_, couplings_),
+      system_(std::make_unique<System>(surface.mesh(), moving_)),
+      topology_revision_(surface.topology_revision()),
       solver_(std::move(solver)) {
   VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
+}
+
+void SurfaceFlowStep::follow_topology() {
+  if (surface_->topology_revision() == topology_revision_) return;
+  system_ = std::make_unique<System>(surface_->mesh(), moving_);
+  topology_revision_ = surface_->topology_revision();
+  pattern_analyzed_ = false;
+  last_solution_.resize(0);
 }
 
 Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
@@ -124,10 +138,15 @@ Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParamete
   return parameters.surface_moves() ? 7 * n2 + n1 : 4 * n2 + n1 + 1;
 }
 
-void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
-                               const ShapeOperatorField& B, const FlowStepInput& in) {
+void SurfaceFlowStep::assemble(const FlowStepInput& in) {
   const ModelParameters& par = parameters_;
-  const Index n2 = p2_.n_dofs();
+  const SurfaceGeometry& geometry = surface_->geometry();
+  const ShapeOperatorField& B = surface_->shape_operator();
+  const ScalarSpace& p2 = system_->p2;
+  const ScalarSpace& p1 = system_->p1;
+  const BlockLayout& layout = system_->layout;
+  SystemMatrix& matrix = system_->matrix;
+  const Index n2 = p2.n_dofs();
   const Real tau = in.tau;
   const Real s = par.s_tilde();
   const Real eps = par.eps;
@@ -136,15 +155,15 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
   const std::vector<int> start = moving_ ? std::vector<int>{0, 18, 21, 27}
                                          : std::vector<int>{0, 18, 21};
   const int n_local = moving_ ? kLocalMoving : kLocalStationary;
-  matrix_.set_zero();
-  rhs_ = VecX::Zero(layout_.size());
-  p1_mass_ = VecX::Zero(p1_.n_dofs());
+  matrix.set_zero();
+  rhs_ = VecX::Zero(layout.size());
+  p1_mass_ = VecX::Zero(p1.n_dofs());
 
-  for_each_element(coloring, [&](Index t) {
+  for_each_element(surface_->coloring(), [&](Index t) {
     LocalMatrix L = LocalMatrix::Zero(n_local, n_local);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(n_local);
     Eigen::Vector3d p1_local = Eigen::Vector3d::Zero();
-    const auto dofs = p2_.element_dofs(t);
+    const auto dofs = p2.element_dofs(t);
     const auto phi_e = element_values(*in.phi, dofs);
     const auto mu_e = element_values(*in.mu, dofs);
     const auto uold_e = element_vectors(*in.u_old, n2, dofs);
@@ -235,10 +254,10 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
         p1_local += JxW * N1;
       }
     }
-    scatter(matrix_, t, couplings_, start, L);
-    scatter_rhs(rhs_, layout_, t, start, r);
+    scatter(matrix, t, system_->couplings, start, L);
+    scatter_rhs(rhs_, layout, t, start, r);
     if (!moving_) {
-      const auto& tri = p1_.mesh().triangle(t);
+      const auto& tri = p1.mesh().triangle(t);
       for (int c = 0; c < 3; ++c) p1_mass_[tri[c]] += p1_local[c];
     }
   });
@@ -252,12 +271,12 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
 // kinematic row), so p^n and H^n stay. The advection and mesh rows do see a rotation, so for it
 // this is a projection, off the multiplier solution by O(tau |omega|), omega the spin of one
 // step's net torque.
-void SurfaceFlowStep::conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& in,
-                                       FlowStepResult& result) const {
+void SurfaceFlowStep::conserve_momenta(const FlowStepInput& in, FlowStepResult& result) const {
+  const SurfaceGeometry& geometry = surface_->geometry();
   const Momenta after = momenta(geometry, result.u);
   const Momenta excess{after.linear - in.momenta.linear, after.angular - in.momenta.angular};
   const RigidVelocity v = rigid_velocity(geometry, excess);
-  const Index n2 = p2_.n_dofs();
+  const Index n2 = system_->p2.n_dofs();
   const Points& x = geometry.nodes();
   for (Index a = 0; a < n2; ++a) {
     const Vec3 va = v.at(x.row(a).transpose());
@@ -270,26 +289,22 @@ void SurfaceFlowStep::conserve_momenta(const SurfaceGeometry& geometry, const Fl
   result.removed_angular_momentum = excess.angular.norm();
 }
 
-FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
-                                      const ElementColoring& coloring, const ShapeOperatorField& B,
-                                      const FlowStepInput& input) {
+FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   VESICLE_CHECK(input.phi && input.mu && input.u_old && input.w && input.tau > 0,
                 "surface flow step: incomplete input");
+  follow_topology();
   FlowStepResult result;
   auto start = Clock::now();
-  assemble(geometry, coloring, B, input);
+  assemble(input);
   result.assembly_seconds = seconds_since(start);
 
   start = Clock::now();
-  // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
-  VecX x = last_solution_;
-  SolveStats stats;
-  if (moving_) {
-    solver_->factorize(matrix_.matrix());
-    stats = solver_->solve(rhs_, x);
-  } else {
+  const BlockLayout& layout = system_->layout;
+  const SparseMatrix& A = system_->matrix.matrix();
+  SparseMatrix augmented;
+  VecX b;
+  if (!moving_) {
     // Zero mean pressure by a Lagrange multiplier: [[A, c], [c^T, 0]], c = (0, (1, q), 0).
-    const SparseMatrix& A = matrix_.matrix();
     const Index n = A.rows();
     std::vector<Eigen::Triplet<double, Index>> entries;
     entries.reserve(A.nonZeros() + 2 * p1_mass_.size());
@@ -298,32 +313,38 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
         entries.emplace_back(it.row(), col, it.value());
       }
     }
-    const Index p0 = layout_.offset(kP);
+    const Index p0 = layout.offset(kP);
     for (Index i = 0; i < p1_mass_.size(); ++i) {
       entries.emplace_back(p0 + i, n, p1_mass_[i]);
       entries.emplace_back(n, p0 + i, p1_mass_[i]);
     }
-    SparseMatrix augmented(n + 1, n + 1);
+    augmented.resize(n + 1, n + 1);
     augmented.setFromTriplets(entries.begin(), entries.end());
-    VecX b = VecX::Zero(n + 1);
+    b = VecX::Zero(n + 1);
     b.head(n) = rhs_;
-    solver_->factorize(augmented);
-    stats = solver_->solve(b, x);
   }
+  const SparseMatrix& system = moving_ ? A : augmented;
+  // A new pattern gets a new symbolic analysis (of the assembled values: MUMPS scales with them).
+  if (!pattern_analyzed_) solver_->analyze(system);
+  pattern_analyzed_ = true;
+  solver_->factorize(system);
+  // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
+  VecX x = last_solution_;
+  const SolveStats stats = solver_->solve(moving_ ? rhs_ : b, x);
   last_solution_ = x;
   result.solve_seconds = seconds_since(start);
   result.iterations = stats.iterations;
   result.relative_residual = stats.relative_residual;
   VESICLE_CHECK(x.allFinite(), "surface flow step: the solution contains NaN or Inf");
 
-  result.u = x.segment(layout_.offset(kU), layout_.field_size(kU));
-  result.p = x.segment(layout_.offset(kP), layout_.field_size(kP));
+  result.u = x.segment(layout.offset(kU), layout.field_size(kU));
+  result.p = x.segment(layout.offset(kP), layout.field_size(kP));
   if (moving_) {
-    result.H = x.segment(layout_.offset(kH), layout_.field_size(kH));
-    result.Y = x.segment(layout_.offset(kY), layout_.field_size(kY));
-    if (parameters_.conserve_momentum) conserve_momenta(geometry, input, result);
+    result.H = x.segment(layout.offset(kH), layout.field_size(kH));
+    result.Y = x.segment(layout.offset(kY), layout.field_size(kY));
+    if (parameters_.conserve_momentum) conserve_momenta(input, result);
   } else {
-    result.lambda = x.segment(layout_.offset(kLambda), layout_.field_size(kLambda));
+    result.lambda = x.segment(layout.offset(kLambda), layout.field_size(kLambda));
   }
   return result;
 }
@@ -331,9 +352,9 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
 namespace {
 
 // One solve of the mesh equations with zero normal motion on the given surface: returns (H, Y).
-std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
-                                           const ElementColoring& coloring, LinearSolver& solver) {
-  const ScalarSpace p2(geometry.mesh(), LagrangeOrder::P2);
+std::pair<VecX, VecX> solve_mesh_equations(const DiscreteSurface& surface, LinearSolver& solver) {
+  const SurfaceGeometry& geometry = surface.geometry();
+  const ScalarSpace p2(surface.mesh(), LagrangeOrder::P2);
   const BlockLayout layout({{"H", &p2, 1}, {"Y", &p2, 3}});
   std::vector<BlockCoupling> couplings = all_components(layout, 0, 1);
   const auto yh = all_components(layout, 1, 0);
@@ -343,7 +364,7 @@ std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
   SystemMatrix A(layout, couplings);
   VecX rhs = VecX::Zero(layout.size());
   const std::vector<int> start{0, 6};
-  for_each_element(coloring, [&](Index t) {
+  for_each_element(surface.coloring(), [&](Index t) {
     LocalMatrix L = LocalMatrix::Zero(24, 24);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(24);
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
@@ -363,25 +384,24 @@ std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
 
 }  // namespace
 
-MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& coloring,
-                          Real tolerance, int max_iterations) {
+MeshRelaxation relax_mesh(DiscreteSurface& surface, Real tolerance, int max_iterations) {
   auto solver = make_linear_solver("mumps");
   MeshRelaxation result;
   for (int it = 0; it < max_iterations; ++it) {
-    auto [H, Y] = solve_mesh_equations(geometry, coloring, *solver);
+    auto [H, Y] = solve_mesh_equations(surface, *solver);
     const Points update = to_points(Y);
     result.H = std::move(H);
     result.iterations = it + 1;
     result.last_max_update = update.rowwise().norm().maxCoeff();
-    geometry.move_nodes(update);
+    surface.move_nodes(update);
     if (result.last_max_update < tolerance) break;
   }
   return result;
 }
 
-VecX discrete_mean_curvature(const SurfaceGeometry& geometry, const ElementColoring& coloring) {
+VecX discrete_mean_curvature(const DiscreteSurface& surface) {
   auto solver = make_linear_solver("mumps");
-  return solve_mesh_equations(geometry, coloring, *solver).first;
+  return solve_mesh_equations(surface, *solver).first;
 }
 
 }  // namespace vesicle

@@ -9,14 +9,14 @@
 // forces have a net force and torque of the size of the discretization error
 // (net_force_test.cpp), and with gamma = 0 nothing else keeps the vesicle from accelerating and
 // spinning as a whole (docs/validation.md section 4).
+#include <cstdint>
 #include <memory>
 
-#include "assembly/element_coloring.hpp"
 #include "assembly/system_matrix.hpp"
 #include "linalg/linear_solver.hpp"
+#include "models/discrete_surface.hpp"
 #include "models/model_parameters.hpp"
 #include "models/rigid_motion.hpp"
-#include "models/shape_operator.hpp"
 #include "models/surface_fields.hpp"
 
 namespace vesicle {
@@ -44,41 +44,54 @@ struct FlowStepResult {
   Real assembly_seconds = 0, solve_seconds = 0;
 };
 
-/// Owns the block layout, the fixed sparsity pattern and the solver of the flow system of one
-/// mesh (the mesh must outlive it). Each solve() assembles on the given surface geometry.
+/// Works on one DiscreteSurface (which must outlive it) and owns what it derives from the
+/// surface's connectivity: the block layout and the sparsity pattern of the flow system,
+/// rebuilt (with a new symbolic analysis by the solver, which it also owns) when the surface's
+/// topology revision changes. Each solve() assembles on the current surface S^{n-1}, its
+/// geometry and B_h.
 class SurfaceFlowStep {
  public:
-  SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters& parameters,
+  SurfaceFlowStep(const DiscreteSurface& surface, const ModelParameters& parameters,
                   std::unique_ptr<LinearSolver> solver);
+  // The layout and the matrix point into this object: neither copyable nor movable.
+  SurfaceFlowStep(const SurfaceFlowStep&) = delete;
+  SurfaceFlowStep& operator=(const SurfaceFlowStep&) = delete;
 
-  FlowStepResult solve(const SurfaceGeometry& geometry, const ElementColoring& coloring,
-                       const ShapeOperatorField& B, const FlowStepInput& input);
+  FlowStepResult solve(const FlowStepInput& input);
 
-  const BlockLayout& layout() const { return layout_; }
+  const BlockLayout& layout() const { return system_->layout; }
   /// Unknowns of the system solve() factorizes on `mesh`: 7 n_P2 + n_P1 (u, p, H, Y) on a
   /// moving surface, 4 n_P2 + n_P1 + 1 (u, p, lambda and the mean-pressure multiplier) on a
   /// stationary one.
   static Index system_size(const TriangleMesh& mesh, const ModelParameters& parameters);
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
-  const SparseMatrix& matrix() const { return matrix_.matrix(); }
+  const SparseMatrix& matrix() const { return system_->matrix.matrix(); }
   const VecX& rhs() const { return rhs_; }
 
  private:
-  void assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
-                const ShapeOperatorField& B, const FlowStepInput& input);
-  void conserve_momenta(const SurfaceGeometry& geometry, const FlowStepInput& input,
-                        FlowStepResult& result) const;
+  // What the connectivity determines; the layout and the matrix point into it.
+  struct System {
+    System(const TriangleMesh& mesh, bool moving);
+    ScalarSpace p2, p1;
+    BlockLayout layout;  // u, p, H, Y (moving) or u, p, lambda (stationary)
+    std::vector<BlockCoupling> couplings;
+    SystemMatrix matrix;
+  };
+  void follow_topology();
+  void assemble(const FlowStepInput& input);
+  void conserve_momenta(const FlowStepInput& input, FlowStepResult& result) const;
 
+  const DiscreteSurface* surface_;
   ModelParameters parameters_;
   bool moving_;
-  ScalarSpace p2_, p1_;
-  BlockLayout layout_;  // u, p, H, Y (moving) or u, p, lambda (stationary)
-  std::vector<BlockCoupling> couplings_;
-  SystemMatrix matrix_;
+  std::unique_ptr<System> system_;
+  std::uint64_t topology_revision_;  // of the surface when system_ was built
+  bool pattern_analyzed_ = false;    // by solver_, for system_'s pattern
   VecX rhs_;
   VecX p1_mass_;  // (1, q) for the zero-mean pressure constraint (stationary only)
   std::unique_ptr<LinearSolver> solver_;
-  VecX last_solution_;  // of the system solved (augmented on a stationary surface); empty at first
+  // Of the system solved (augmented on a stationary surface) on this topology; empty at first.
+  VecX last_solution_;
 };
 
 /// Pre-relaxation of the initial P2 mesh (MODEL.md 3.3 "First step"): solves the curvature and
@@ -91,11 +104,10 @@ struct MeshRelaxation {
   int iterations = 0;
   Real last_max_update = 0;
 };
-MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& coloring,
-                          Real tolerance, int max_iterations);
+MeshRelaxation relax_mesh(DiscreteSurface& surface, Real tolerance, int max_iterations);
 
 /// The curvature identity alone (MODEL.md 3.3, 7): the solution H of the mesh equations above
 /// on a fixed surface (one solve of relax_mesh, nodes not moved).
-VecX discrete_mean_curvature(const SurfaceGeometry& geometry, const ElementColoring& coloring);
+VecX discrete_mean_curvature(const DiscreteSurface& surface);
 
 }  // namespace vesicle

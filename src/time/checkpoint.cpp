@@ -118,7 +118,7 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_text("version", version);
   file.set_text("config", config_);
   file.set_text("diagnostics_columns", joined_columns());
-  const TriangleMesh& mesh = simulation.mesh();
+  const TriangleMesh& mesh = simulation.surface().mesh();
   std::vector<std::int64_t> triangles;
   triangles.reserve(3 * static_cast<std::size_t>(mesh.n_triangles()));
   for (Index t = 0; t < mesh.n_triangles(); ++t) {

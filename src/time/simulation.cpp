@@ -32,11 +32,9 @@ void check_finite(const StepDiagnostics& d, std::initializer_list<NamedField> fi
 }  // namespace
 
 Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
-    : surface_(std::move(surface)),
-      settings_(std::move(settings)),
-      geometry_(std::make_unique<SurfaceGeometry>(
-          surface_.mesh, surface_.nodes, triangle_quadrature(settings_.quadrature_degree))),
-      coloring_(surface_.mesh) {
+    : settings_(std::move(settings)),
+      surface_(std::move(surface), triangle_quadrature(settings_.quadrature_degree),
+               settings_.model.shape_operator) {
   VESICLE_CHECK(settings_.tau > 0, "time step tau must be > 0, got " << settings_.tau);
   make_solvers();
 }
@@ -45,32 +43,27 @@ void Simulation::make_solvers() {
   const ModelParameters& par = settings_.model;
   if (par.has_phase_field()) {
     cahn_hilliard_ = std::make_unique<CahnHilliardStep>(
-        surface_.mesh, par, make_linear_solver(settings_.linear_solver));
+        surface_, par, make_linear_solver(settings_.linear_solver));
   }
-  flow_ = std::make_unique<SurfaceFlowStep>(surface_.mesh, par,
+  flow_ = std::make_unique<SurfaceFlowStep>(surface_, par,
                                             make_linear_solver(settings_.linear_solver));
 }
 
 void Simulation::refresh_solvers() { make_solvers(); }
 
 SimulationState Simulation::state() const {
-  return {geometry_->nodes(), fields_, w_, t_, step_, diagnostics_, relaxation_iterations_,
+  return {surface_.geometry().nodes(), fields_, w_, t_, step_, diagnostics_, relaxation_iterations_,
           n_gaussians_, momenta_};
 }
 
 void Simulation::restore(const SimulationState& state) {
-  const Index n = surface_.mesh.n_p2_nodes();
+  const Index n = surface_.mesh().n_p2_nodes();
   VESICLE_CHECK(state.nodes.rows() == n && state.fields.phi.size() == n &&
                     state.fields.u.size() == 3 * n && state.w.size() == 3 * n,
                 "cannot restore a state of " << state.nodes.rows() << " nodes on a mesh of "
                                              << n << " P2 nodes");
-  geometry_->set_nodes(state.nodes);
-  if (B_) {
-    B_->update(*geometry_, coloring_);
-  } else {
-    B_ = std::make_unique<ShapeOperatorField>(*geometry_, coloring_,
-                                              settings_.model.shape_operator);
-  }
+  surface_.set_nodes(state.nodes);
+  has_state_ = true;
   fields_ = state.fields;
   w_ = state.w;
   t_ = state.t;
@@ -83,27 +76,28 @@ void Simulation::restore(const SimulationState& state) {
 
 const StepDiagnostics& Simulation::initialize() {
   const ModelParameters& par = settings_.model;
-  const Index n = surface_.mesh.n_p2_nodes();
+  const Index n = surface_.mesh().n_p2_nodes();
+  const SurfaceGeometry& geometry = surface_.geometry();
   if (par.surface_moves()) {
     // The node updates of the relaxation shrink slowly (P2 BGN is a heuristic, MODEL.md 3.3):
     // stop once they are a small fraction of the mesh size.
-    const Real h = mesh_quality(surface_.mesh, geometry_->nodes()).max_edge_length;
-    const MeshRelaxation relaxed = relax_mesh(
-        *geometry_, coloring_, settings_.relax_tolerance * h, settings_.relax_max_iterations);
+    const Real h = mesh_quality(surface_.mesh(), geometry.nodes()).max_edge_length;
+    const MeshRelaxation relaxed =
+        relax_mesh(surface_, settings_.relax_tolerance * h, settings_.relax_max_iterations);
     relaxation_iterations_ = relaxed.iterations;
     fields_.H = relaxed.H;
     fields_.Y = VecX::Zero(3 * n);
   } else {
     // Fixed surface: H enters only the Cahn-Hilliard bending terms; take the curvature identity.
-    fields_.H = discrete_mean_curvature(*geometry_, coloring_);
+    fields_.H = discrete_mean_curvature(surface_);
   }
-  const Points& X = geometry_->nodes();
+  const Points& X = geometry.nodes();
   if (!par.has_phase_field() || settings_.initial_phase == InitialPhase::constant) {
     fields_.phi = constant_phase(n, settings_.phi_constant);
   } else if (settings_.initial_phase == InitialPhase::phi0) {
     fields_.phi = phi0(X, settings_.alpha);
   } else {
-    const Phi1 p = phi1(X, geometry_.get(), settings_.beta, settings_.n_gaussians, settings_.seed);
+    const Phi1 p = phi1(X, &geometry, settings_.beta, settings_.n_gaussians, settings_.seed);
     fields_.phi = p.phi;
     n_gaussians_ = p.n_gaussians;
   }
@@ -113,23 +107,23 @@ const StepDiagnostics& Simulation::initialize() {
     const Vec3 v = settings_.initial_rotation * Vec3::UnitZ().cross(X.row(i).transpose());
     for (int c = 0; c < 3; ++c) fields_.u[c * n + i] = v[c];
   }
-  fields_.p = VecX::Zero(surface_.mesh.n_vertices());
+  fields_.p = VecX::Zero(surface_.mesh().n_vertices());
   w_ = fields_.u;  // Y^0 = 0
-  momenta_ = momenta(*geometry_, fields_.u);
-  B_ = std::make_unique<ShapeOperatorField>(*geometry_, coloring_, par.shape_operator);
+  momenta_ = momenta(geometry, fields_.u);
+  has_state_ = true;
   diagnostics_ = StepDiagnostics{};
   diagnostics_.tau = settings_.tau;
-  measure_state(*geometry_, *B_, fields_, par, diagnostics_);
+  measure_state(geometry, surface_.shape_operator(), fields_, par, diagnostics_);
   return diagnostics_;
 }
 
 const StepDiagnostics& Simulation::step(Real tau) {
-  VESICLE_CHECK(B_ != nullptr, "Simulation::step called before initialize()");
+  VESICLE_CHECK(has_state_, "Simulation::step called before initialize()");
   VESICLE_CHECK(tau > 0, "time step tau must be > 0, got " << tau);
   const auto start = Clock::now();
   const ModelParameters& par = settings_.model;
   // The move below changes the geometry before the last checks: keep what restores it.
-  const Points nodes_before = geometry_->nodes();
+  const Points nodes_before = surface_.geometry().nodes();
   StepDiagnostics d;
   d.step = step_ + 1;
   d.t = t_ + tau;
@@ -138,8 +132,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   SurfaceFields next = fields_;
   // (1) Cahn-Hilliard on S^{n-1}.
   if (cahn_hilliard_) {
-    const CahnHilliardResult ch =
-        cahn_hilliard_->solve(*geometry_, coloring_, *B_, fields_.phi, fields_.H, w_, tau);
+    const CahnHilliardResult ch = cahn_hilliard_->solve(fields_.phi, fields_.H, w_, tau);
     next.phi = ch.phi;
     next.mu = ch.mu;
     d.ch_iterations = ch.iterations;
@@ -149,8 +142,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
   const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
-  const FlowStepResult flow =
-      flow_->solve(*geometry_, coloring_, *B_, {&next.phi, &next.mu, &fields_.u, &w_, tau, target});
+  const FlowStepResult flow = flow_->solve({&next.phi, &next.mu, &fields_.u, &w_, tau, target});
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;
@@ -158,7 +150,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.removed_angular_momentum = flow.removed_angular_momentum;
   d.flow_assembly_s = flow.assembly_seconds;
   d.flow_solve_s = flow.solve_seconds;
-  measure_dissipation(*geometry_, next, par, d);
+  measure_dissipation(surface_.geometry(), next, par, d);
   check_finite(d, {{"phi", &next.phi}, {"mu", &next.mu}, {"u", &next.u}, {"p", &next.p},
                    {"H", &flow.H}, {"Y", &flow.Y}});
   // (3) Move the nodes, (4) lift: nodal values are kept as they are.
@@ -168,13 +160,13 @@ const StepDiagnostics& Simulation::step(Real tau) {
     if (moves) {
       next.H = flow.H;
       next.Y = flow.Y;
-      geometry_->move_nodes(to_points(flow.Y));
+      surface_.move_nodes(to_points(flow.Y));
       check_moved_mesh(d);
-      B_->update(*geometry_, coloring_);
+      surface_.shape_operator();  // B_h of S^n now: geometry_s times the whole surface update
     }
     d.geometry_s = seconds_since(geometry_start);
     const auto measure_start = Clock::now();
-    measure_state(*geometry_, *B_, next, par, d);
+    measure_state(surface_.geometry(), surface_.shape_operator(), next, par, d);
     d.measure_s = seconds_since(measure_start);
     VESICLE_CHECK(std::isfinite(d.E_total),
                   "step " << d.step << " (t = " << d.t << "): the total energy is not finite");
@@ -183,10 +175,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
                           << d.min_angle << " deg < min_angle_limit "
                           << settings_.min_angle_limit << " deg");
   } catch (const Error&) {
-    if (moves) {
-      geometry_->set_nodes(nodes_before);
-      B_->update(*geometry_, coloring_);
-    }
+    if (moves) surface_.set_nodes(nodes_before);
     throw;
   }
   w_ = moves ? VecX(next.u - next.Y / tau) : next.u;
@@ -201,9 +190,9 @@ const StepDiagnostics& Simulation::step(Real tau) {
 }
 
 void Simulation::check_moved_mesh(const StepDiagnostics& d) const {
-  check_surface_geometry(surface_.mesh, geometry_->nodes(),
-                         fmt::format("step {} (t = {})", d.step, d.t));
-  if (const auto fold = find_fold(surface_.mesh, geometry_->nodes())) {
+  const Points& X = surface_.geometry().nodes();
+  check_surface_geometry(surface_.mesh(), X, fmt::format("step {} (t = {})", d.step, d.t));
+  if (const auto fold = find_fold(surface_.mesh(), X)) {
     VESICLE_THROW("step " << d.step << " (t = " << d.t << "): the mesh folded at edge "
                           << fold->edge << " (triangles " << fold->triangles[0] << " and "
                           << fold->triangles[1] << " face opposite ways, normal cosine "

@@ -6,7 +6,6 @@
 #include <memory>
 #include <string>
 
-#include "assembly/element_coloring.hpp"
 #include "models/cahn_hilliard_step.hpp"
 #include "models/surface_flow_step.hpp"
 #include "time/step_diagnostics.hpp"
@@ -51,7 +50,8 @@ struct SimulationState {
 
 class Simulation {
  public:
-  /// Takes the initial surface (P2 nodes on the exact surface). Nothing is solved yet.
+  /// Takes the initial surface (P2 nodes on the exact surface) into its DiscreteSurface.
+  /// Nothing is solved yet.
   Simulation(SurfaceMeshData surface, SimulationSettings settings);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -75,10 +75,9 @@ class Simulation {
   void refresh_solvers();
 
   const StepDiagnostics& diagnostics() const { return diagnostics_; }
-  const SurfaceGeometry& geometry() const { return *geometry_; }
-  const TriangleMesh& mesh() const { return surface_.mesh; }
+  /// S^n: its mesh, geometry and B_h.
+  const DiscreteSurface& surface() const { return surface_; }
   const SurfaceFields& fields() const { return fields_; }
-  const ShapeOperatorField& shape_operator() const { return *B_; }
   const SimulationSettings& settings() const { return settings_; }
   Real time() const { return t_; }
   Index step_count() const { return step_; }
@@ -90,13 +89,11 @@ class Simulation {
   void make_solvers();
   void check_moved_mesh(const StepDiagnostics& d) const;
 
-  SurfaceMeshData surface_;
   SimulationSettings settings_;
-  std::unique_ptr<SurfaceGeometry> geometry_;
-  ElementColoring coloring_;
-  std::unique_ptr<ShapeOperatorField> B_;
+  DiscreteSurface surface_;
   std::unique_ptr<CahnHilliardStep> cahn_hilliard_;
   std::unique_ptr<SurfaceFlowStep> flow_;
+  bool has_state_ = false;  ///< set by initialize() and restore()
   SurfaceFields fields_;
   VecX w_;  ///< w^{n-1} = u^{n-1} - Y^{n-1}/tau
   StepDiagnostics diagnostics_;

@@ -80,8 +80,8 @@ void SimulationOutput::write_fields(const Simulation& simulation) {
 }
 
 void write_simulation_vtu(const std::filesystem::path& path, const Simulation& simulation) {
-  const TriangleMesh& mesh = simulation.mesh();
-  const SurfaceGeometry& geometry = simulation.geometry();
+  const TriangleMesh& mesh = simulation.surface().mesh();
+  const SurfaceGeometry& geometry = simulation.surface().geometry();
   const SurfaceFields& f = simulation.fields();
   const Index n = mesh.n_p2_nodes();
   // Nodal normal and Gaussian curvature: average over the elements around each node.

@@ -23,14 +23,13 @@
 namespace vesicle {
 namespace {
 
-/// A fixed P2 unit sphere with everything a step needs. Not copyable (the geometry points to
-/// the mesh).
+/// A fixed P2 unit sphere with everything a step needs. Not copyable (the steps point to the
+/// surface).
 struct Sphere {
   explicit Sphere(int level, int degree = 8)
       : data(make_icosphere(level)),
-        geometry(data.mesh, data.nodes, triangle_quadrature(degree)),
-        coloring(data.mesh),
-        B(geometry, coloring, ShapeOperatorMethod::p2_map) {}
+        surface(data, triangle_quadrature(degree), ShapeOperatorMethod::p2_map),
+        geometry(surface.geometry()) {}
   Sphere(const Sphere&) = delete;
   Sphere& operator=(const Sphere&) = delete;
 
@@ -41,10 +40,9 @@ struct Sphere {
     return v;
   }
 
-  SurfaceMeshData data;
-  SurfaceGeometry geometry;
-  ElementColoring coloring;
-  ShapeOperatorField B;
+  SurfaceMeshData data;  ///< the initial nodes (the surface never moves here)
+  DiscreteSurface surface;
+  const SurfaceGeometry& geometry;
 };
 
 ModelParameters ch_parameters(Real eps, Real m) {
@@ -57,7 +55,7 @@ ModelParameters ch_parameters(Real eps, Real m) {
 }
 
 CahnHilliardStep make_step(const Sphere& s, const ModelParameters& p) {
-  return CahnHilliardStep(s.data.mesh, p, make_linear_solver("umfpack"));
+  return CahnHilliardStep(s.surface, p, make_linear_solver("umfpack"));
 }
 
 // phi0-like but shifted off the great circle, so its integral is not 0 by symmetry
@@ -68,7 +66,7 @@ Real shifted_tanh(const Vec3& x) { return std::tanh(10.0 * (x[0] - 0.3)); }
 VecX run(CahnHilliardStep& step, const Sphere& s, VecX phi, int n, Real tau,
          const VecX& w = VecX()) {
   const VecX H = VecX::Constant(s.n(), -2.0);
-  for (int i = 0; i < n; ++i) phi = step.solve(s.geometry, s.coloring, s.B, phi, H, w, tau).phi;
+  for (int i = 0; i < n; ++i) phi = step.solve(phi, H, w, tau).phi;
   return phi;
 }
 
@@ -97,7 +95,7 @@ TEST(CahnHilliardStep, IntegralOfPhiConservedWithoutFlow) {
   VecX phi = phi_start;
   const VecX H = VecX::Constant(s.n(), -2.0);
   for (int n = 1; n <= 20; ++n) {
-    const CahnHilliardResult r = step.solve(s.geometry, s.coloring, s.B, phi, H, VecX(), 1e-3);
+    const CahnHilliardResult r = step.solve(phi, H, VecX(), 1e-3);
     EXPECT_LT(r.relative_residual, 1e-12);
     if (n == 1) {
       std::printf("level 3 step: %d unknowns, assembly %.3f s, solve %.3f s\n",
@@ -131,7 +129,7 @@ TEST(CahnHilliardStep, GinzburgLandauEnergyDecreasesEveryStep) {
   const Real E0 = E;
   Real smallest_decrease = 1e300;
   for (int n = 1; n <= 50; ++n) {
-    const CahnHilliardResult r = step.solve(s.geometry, s.coloring, s.B, phi, H, VecX(), 1e-3);
+    const CahnHilliardResult r = step.solve(phi, H, VecX(), 1e-3);
     phi = r.phi;
     const Real E_new = ginzburg_landau_energy(s.geometry, phi, p);
     EXPECT_LT(E_new, E) << "step " << n;
@@ -165,8 +163,7 @@ TEST(CahnHilliardStep, ConstantPhaseIsFixedPoint) {
     const Vec3 v = Vec3::UnitZ().cross(x);
     for (int k = 0; k < 3; ++k) w[k * n + i] = v[k];
   }
-  const CahnHilliardResult r =
-      step.solve(s.geometry, s.coloring, s.B, VecX::Constant(n, c), VecX(), w, 1e-3);
+  const CahnHilliardResult r = step.solve(VecX::Constant(n, c), VecX(), w, 1e-3);
   const Real mu_exact = p.s_tilde() * double_well_derivative(c) / p.eps;
   EXPECT_LT((r.phi.array() - c).abs().maxCoeff(), 1e-12);
   EXPECT_LT((r.mu.array() - mu_exact).abs().maxCoeff(), 1e-10);
@@ -184,9 +181,8 @@ TEST(CahnHilliardStep, BendingCouplingEntersMu) {
     p.k = {0.5, 0.02};
     p.H0 = spontaneous ? PhaseInterpolation{1.0, -0.5} : PhaseInterpolation{0.0, 0.0};
     CahnHilliardStep step = make_step(s, p);
-    const CahnHilliardResult r = step.solve(s.geometry, s.coloring, s.B,
-                                            VecX::Constant(s.n(), c),
-                                            VecX::Constant(s.n(), H), VecX(), 1e-3);
+    const CahnHilliardResult r =
+        step.solve(VecX::Constant(s.n(), c), VecX::Constant(s.n(), H), VecX(), 1e-3);
     const Real dH = H - p.H0.value(c);
     const Real bending =
         0.5 * p.k.derivative(c) * dH * dH - p.k.value(c) * p.H0.derivative(c) * dH;
@@ -272,14 +268,13 @@ TEST(CahnHilliardStep, RejectsBadInput) {
   ModelParameters p = ch_parameters(0.1, 0.1);
   CahnHilliardStep step = make_step(s, p);
   const VecX phi = VecX::Zero(s.n());
-  EXPECT_THROW(step.solve(s.geometry, s.coloring, s.B, VecX::Zero(3), VecX(), VecX(), 1e-3),
-               Error);
-  EXPECT_THROW(step.solve(s.geometry, s.coloring, s.B, phi, VecX(), VecX::Zero(5), 1e-3), Error);
-  EXPECT_THROW(step.solve(s.geometry, s.coloring, s.B, phi, VecX(), VecX(), 0.0), Error);
+  EXPECT_THROW(step.solve(VecX::Zero(3), VecX(), VecX(), 1e-3), Error);
+  EXPECT_THROW(step.solve(phi, VecX(), VecX::Zero(5), 1e-3), Error);
+  EXPECT_THROW(step.solve(phi, VecX(), VecX(), 0.0), Error);
   p.k = {0.5, 0.02};  // bending terms present: H_old is required
   CahnHilliardStep bending = make_step(s, p);
-  EXPECT_THROW(bending.solve(s.geometry, s.coloring, s.B, phi, VecX(), VecX(), 1e-3), Error);
-  EXPECT_THROW(CahnHilliardStep(s.data.mesh, p, nullptr), Error);
+  EXPECT_THROW(bending.solve(phi, VecX(), VecX(), 1e-3), Error);
+  EXPECT_THROW(CahnHilliardStep(s.surface, p, nullptr), Error);
 }
 
 // Energies on the unit sphere against closed forms.

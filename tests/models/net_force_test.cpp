@@ -28,20 +28,19 @@ namespace {
 struct ForceState {
   ForceState(int level, const ModelParameters& par)
       : data(sheared_ellipsoid(level)),
-        geometry(data.mesh, data.nodes, triangle_quadrature(8)),
-        coloring(data.mesh),
-        B(geometry, coloring, par.shape_operator),
+        surface(data, triangle_quadrature(8), par.shape_operator),
+        geometry(surface.geometry()),
         n(data.mesh.n_p2_nodes()),
         phi(n),
-        H(discrete_mean_curvature(geometry, coloring)) {
+        H(discrete_mean_curvature(surface)) {
     for (Index i = 0; i < n; ++i) {
       const Vec3 x = data.nodes.row(i).transpose();
       phi[i] = std::tanh((x[0] + 0.3 * x[1] * x[2] + 0.1) / (std::sqrt(2.0) * par.eps));
     }
     ModelParameters frozen = par;
     frozen.m = 0;
-    CahnHilliardStep ch(data.mesh, frozen, make_linear_solver("umfpack"));
-    mu = ch.solve(geometry, coloring, B, phi, H, VecX(), 1.0).mu;
+    CahnHilliardStep ch(surface, frozen, make_linear_solver("umfpack"));
+    mu = ch.solve(phi, H, VecX(), 1.0).mu;
   }
   static SurfaceMeshData sheared_ellipsoid(int level) {
     SurfaceMeshData d = make_ellipsoid(level, 1.2, 1.0, 0.8);
@@ -51,10 +50,9 @@ struct ForceState {
     }
     return d;
   }
-  SurfaceMeshData data;
-  SurfaceGeometry geometry;
-  ElementColoring coloring;
-  ShapeOperatorField B;
+  SurfaceMeshData data;  ///< the nodes never move here
+  DiscreteSurface surface;
+  const SurfaceGeometry& geometry;
   Index n;
   VecX phi, H, mu;
 };
@@ -84,8 +82,8 @@ NetLoad net_load(const SurfaceFlowStep& flow, const SurfaceGeometry& geometry, c
 
 NetLoad net_load(const ForceState& s, const ModelParameters& par) {
   const VecX zero = VecX::Zero(3 * s.n);
-  SurfaceFlowStep flow(s.data.mesh, par, make_linear_solver("umfpack"));
-  flow.solve(s.geometry, s.coloring, s.B, {&s.phi, &s.mu, &zero, &zero, 1.0});
+  SurfaceFlowStep flow(s.surface, par, make_linear_solver("umfpack"));
+  flow.solve({&s.phi, &s.mu, &zero, &zero, 1.0});
   return net_load(flow, s.geometry, s.H);
 }
 
@@ -148,8 +146,8 @@ struct StepCase {
   FlowStepResult step(bool conserve, const VecX& u_old, const VecX& w, const Momenta& target = {}) {
     ModelParameters p = par;
     p.conserve_momentum = conserve;
-    flow = std::make_unique<SurfaceFlowStep>(s.data.mesh, p, make_linear_solver("umfpack"));
-    return flow->solve(s.geometry, s.coloring, s.B, {&s.phi, &s.mu, &u_old, &w, tau, target});
+    flow = std::make_unique<SurfaceFlowStep>(s.surface, p, make_linear_solver("umfpack"));
+    return flow->solve({&s.phi, &s.mu, &u_old, &w, tau, target});
   }
   ModelParameters par;
   ForceState s;

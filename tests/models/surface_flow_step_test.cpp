@@ -20,11 +20,12 @@ namespace {
 struct Sphere {
   explicit Sphere(int level, int quadrature_degree = 8)
       : data(make_icosphere(level)),
-        geometry(data.mesh, data.nodes, triangle_quadrature(quadrature_degree)),
-        coloring(data.mesh) {}
-  SurfaceMeshData data;
-  SurfaceGeometry geometry;
-  ElementColoring coloring;
+        surface(data, triangle_quadrature(quadrature_degree),
+                ModelParameters{}.shape_operator),
+        geometry(surface.geometry()) {}
+  SurfaceMeshData data;  ///< the initial nodes
+  DiscreteSurface surface;
+  const SurfaceGeometry& geometry;
   Index n2() const { return data.mesh.n_p2_nodes(); }
 };
 
@@ -55,7 +56,7 @@ TEST(SurfaceFlowStep, SphereWithConstantPhaseIsAnEquilibrium) {
   std::vector<Real> h, velocity;
   for (int level = 2; level <= 3; ++level) {
     Sphere s(level);
-    relax_mesh(s.geometry, s.coloring, 1e-5 * mesh_size(s.data), 20);
+    relax_mesh(s.surface, 1e-5 * mesh_size(s.data), 20);
     ModelParameters par;
     par.Re = 1.0;
     par.k = {0.1, 0.1};
@@ -63,9 +64,8 @@ TEST(SurfaceFlowStep, SphereWithConstantPhaseIsAnEquilibrium) {
     const VecX phi = VecX::Constant(s.n2(), c);
     const VecX mu = VecX::Constant(s.n2(), par.s_tilde() * double_well_derivative(c) / par.eps);
     const VecX zero = VecX::Zero(3 * s.n2());
-    SurfaceFlowStep step(s.data.mesh, par, make_linear_solver("umfpack"));
-    const ShapeOperatorField B(s.geometry, s.coloring, par.shape_operator);
-    const FlowStepResult r = step.solve(s.geometry, s.coloring, B, {&phi, &mu, &zero, &zero, 1e-3});
+    SurfaceFlowStep step(s.surface, par, make_linear_solver("umfpack"));
+    const FlowStepResult r = step.solve({&phi, &mu, &zero, &zero, 1e-3});
     const Real p_exact = par.s_tilde() * double_well(c) / par.eps;
     const auto [normal, total] = normal_and_total(s.geometry, r.u);
     std::printf("level %d: p mean %.6f exact %.6f, ||u|| %.3e, ||u.nu|| %.3e\n", level, r.p.mean(),
@@ -100,12 +100,11 @@ TEST_P(RigidRotation, IsKeptOnTheStationarySphere) {
   }
   const VecX u0 = u;
   const VecX phi = VecX::Zero(n), mu = VecX::Zero(n);
-  SurfaceFlowStep step(s.data.mesh, par, make_linear_solver("umfpack"));
-  const ShapeOperatorField B(s.geometry, s.coloring, par.shape_operator);
+  SurfaceFlowStep step(s.surface, par, make_linear_solver("umfpack"));
   FlowStepResult r;
   const int steps = 10;
   for (int k = 0; k < steps; ++k) {
-    r = step.solve(s.geometry, s.coloring, B, {&phi, &mu, &u, &u, tau});
+    r = step.solve({&phi, &mu, &u, &u, tau});
     u = r.u;
   }
   const Real decay = std::pow(1.0 + gamma * tau, -steps);
@@ -139,9 +138,9 @@ TEST_P(CurvatureIdentity, ConvergesToTheExactMeanCurvature) {
   std::vector<Real> h, error;
   for (int level = 1; level <= 4; ++level) {
     const SurfaceMeshData data = make_ellipsoid(level, axes[0], axes[1], axes[2]);
-    const SurfaceGeometry geometry(data.mesh, data.nodes, triangle_quadrature(8));
-    const ElementColoring coloring(data.mesh);
-    const VecX H = discrete_mean_curvature(geometry, coloring);
+    const DiscreteSurface surface(data, triangle_quadrature(8), ShapeOperatorMethod::p2_map);
+    const SurfaceGeometry& geometry = surface.geometry();
+    const VecX H = discrete_mean_curvature(surface);
     Real e2 = 0;
     for (Index t = 0; t < geometry.n_elements(); ++t) {
       const auto dofs = data.mesh.p2_nodes(t);

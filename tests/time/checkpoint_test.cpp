@@ -79,7 +79,7 @@ TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
   const Checkpoint c = read_checkpoint(list_checkpoints(part).front());
   EXPECT_EQ(c.state.step, 4);
   Simulation restarted(make_icosphere(2), settings());
-  check_checkpoint_mesh(c, restarted.mesh(), part);
+  check_checkpoint_mesh(c, restarted.surface().mesh(), part);
   restarted.restore(c.state);
   TimeStepController cr(adaptive());
   cr.restore(c.controller);
@@ -135,7 +135,7 @@ TEST_F(CheckpointTest, CheckpointOfAnotherMeshIsRefused) {
   const Checkpoint c = read_checkpoint(list_checkpoints(folder_).front());
   Simulation other(make_icosphere(2), settings());
   try {
-    check_checkpoint_mesh(c, other.mesh(), folder_);
+    check_checkpoint_mesh(c, other.surface().mesh(), folder_);
     FAIL() << "a level-1 checkpoint was accepted for a level-2 mesh";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("was written on another mesh (80 triangles) than the "

@@ -34,7 +34,7 @@ TEST(StationaryTwoPhase, NothingMovesNormallyAndTheEnergyDecreases) {
     const std::vector<StepDiagnostics> d = run_steps(simulation, 10);
 
     // The nodes never move: the geometry is bitwise the initial one (no pre-relaxation either).
-    EXPECT_EQ((simulation.geometry().nodes() - surface.nodes).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((simulation.surface().geometry().nodes() - surface.nodes).cwiseAbs().maxCoeff(), 0.0);
     // Step 1 has w^0 = u^0 = 0 and a fixed surface: the Cahn-Hilliard step conserves int phi
     // exactly (psi = 1 in its first row); 1e-10 relative allows for the direct solver.
     EXPECT_NEAR(d[1].phi_integral, d[0].phi_integral, 1e-10 * std::abs(d[0].phi_integral));
@@ -90,7 +90,7 @@ TEST(OneComponent, EllipsoidRelaxesTowardASphere) {
   Simulation simulation(make_ellipsoid(2, 1.2, 1.0, 0.8), settings);
   const std::vector<StepDiagnostics> d = run_steps(simulation, 20);
   const Real ratio0 = axis_ratio(make_ellipsoid(2, 1.2, 1.0, 0.8).nodes);
-  const Real ratio = axis_ratio(simulation.geometry().nodes());
+  const Real ratio = axis_ratio(simulation.surface().geometry().nodes());
   Real max_area_error = 0;
   for (std::size_t n = 1; n < d.size(); ++n) {
     max_area_error = std::max(max_area_error, std::abs(d[n].area / d[0].area - 1.0));

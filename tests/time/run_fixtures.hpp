@@ -80,7 +80,7 @@ inline constexpr Real kJudgeFrom = 0.1;
 // b_N^GL = s~ [(eps/2 |grad phi|^2 + W/eps) H_h - eps grad phi . B_h grad phi] nu (MODEL.md 2).
 // Without the force in the momentum equation the energy law reads dE/dt + D = -int b_N^GL . u.
 inline Real gl_normal_power(const Simulation& simulation) {
-  const SurfaceGeometry& geometry = simulation.geometry();
+  const SurfaceGeometry& geometry = simulation.surface().geometry();
   const SurfaceFields& f = simulation.fields();
   const ModelParameters& par = simulation.settings().model;
   const Index n = geometry.mesh().n_p2_nodes();
@@ -98,7 +98,7 @@ inline Real gl_normal_power(const Simulation& simulation) {
         grad_phi += f.phi[dofs[a]] * g.grad_p2.col(a);
         u += N[a] * node_vector(f.u, n, dofs[a]);
       }
-      const Mat3& B = simulation.shape_operator().at(t, q);
+      const Mat3& B = simulation.surface().shape_operator().at(t, q);
       const Real density = 0.5 * par.eps * grad_phi.squaredNorm() + double_well(phi) / par.eps;
       power += g.JxW * par.s_tilde() * (density * H - par.eps * grad_phi.dot(B * grad_phi)) *
                u.dot(g.nu);

@@ -72,11 +72,12 @@ TEST(ShortRun, MomentaChangeOnlyByFriction) {
     settings.model.conserve_momentum = conserve;
     Simulation simulation(shifted_ellipsoid(2), settings);
     simulation.initialize();
-    const Momenta m0 = momenta(simulation.geometry(), simulation.fields().u);
+    const Momenta m0 = momenta(simulation.surface().geometry(), simulation.fields().u);
     Real decay = 1;
     error[conserve][0] = error[conserve][1] = 0;
     for (int n = 1; n <= 20; ++n) {
-      const SurfaceGeometry before(simulation.mesh(), simulation.geometry().nodes(),
+      const DiscreteSurface& surface = simulation.surface();
+      const SurfaceGeometry before(surface.mesh(), surface.geometry().nodes(),
                                    triangle_quadrature(settings.quadrature_degree));
       simulation.step();
       decay /= 1 + settings.model.gamma * settings.tau;
