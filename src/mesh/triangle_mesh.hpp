@@ -16,8 +16,8 @@ namespace vesicle {
 ///  - local vertices 0, 1, 2 in counter-clockwise order seen from outside (normal outward);
 ///  - local edge j joins local vertices j and (j+1) % 3, so local P2 node 3 + j is its midpoint;
 ///  - P2 node numbering: vertex v is node v, edge e is node n_vertices() + e.
-/// Connectivity never changes while the surface moves, so everything built from it (DoF maps,
-/// sparsity patterns) is built once.
+/// Connectivity never changes while the surface moves; a change of topology is a new mesh, and
+/// what was built from the old one (DoF maps, sparsity patterns) is rebuilt (DiscreteSurface).
 class TriangleMesh {
  public:
   using Triangle = std::array<Index, 3>;

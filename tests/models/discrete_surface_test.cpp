@@ -82,6 +82,7 @@ INSTANTIATE_TEST_SUITE_P(BothShapeOperators, NodeMove,
 // The fields of one Cahn-Hilliard and one flow step from rest on `surface`.
 struct StepFields {
   VecX phi, mu, u, p, H, Y;
+  int ch_iterations, flow_iterations;  // a stale lagged factorization costs a failed GMRES
 };
 
 ModelParameters parameters() {
@@ -99,7 +100,7 @@ StepFields solve_steps(const DiscreteSurface& surface, CahnHilliardStep& ch, Sur
   const VecX zero = VecX::Zero(3 * n);
   const CahnHilliardResult c = ch.solve(phi, H, zero, tau);
   const FlowStepResult f = flow.solve({&c.phi, &c.mu, &zero, &zero, tau});
-  return {c.phi, c.mu, f.u, f.p, f.H, f.Y};
+  return {c.phi, c.mu, f.u, f.p, f.H, f.Y, c.iterations, f.iterations};
 }
 
 void expect_bitwise_equal(const StepFields& a, const StepFields& b) {
@@ -109,6 +110,8 @@ void expect_bitwise_equal(const StepFields& a, const StepFields& b) {
   EXPECT_TRUE(a.p == b.p);
   EXPECT_TRUE(a.H == b.H);
   EXPECT_TRUE(a.Y == b.Y);
+  EXPECT_EQ(a.ch_iterations, b.ch_iterations);
+  EXPECT_EQ(a.flow_iterations, b.flow_iterations);
 }
 
 // Level 1 replaced by level 2 under steps that have solved (and, with the lagged solvers, hold
