@@ -43,9 +43,8 @@ class DiscreteSurface {
   const TriangleMesh& mesh() const { return *mesh_; }
   const SurfaceGeometry& geometry() const { return *geometry_; }
   const ElementColoring& coloring() const { return *coloring_; }
-  /// B_h of the current nodes (recomputed here if the nodes moved since the last call).
+  /// B_h of the current nodes, computed here on first use after a move or a replace().
   const ShapeOperatorField& shape_operator() const;
-  ShapeOperatorMethod shape_operator_method() const { return method_; }
   /// Starts at 0; +1 on every replace(), unchanged by node moves.
   std::uint64_t topology_revision() const { return topology_revision_; }
 
