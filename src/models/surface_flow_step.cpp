@@ -107,17 +107,31 @@ BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1, bool movin
 
 }  // namespace
 
-SurfaceFlowStep::SurfaceFlowStep(const TriangleMesh& mesh, const ModelParameters& parameters,
+SurfaceFlowStep::System::System(const TriangleMesh& mesh, bool moving)
+    : p2(mesh, LagrangeOrder::P2),
+      p1(mesh, LagrangeOrder::P1),
+      layout(make_layout(p2, p1, moving)),
+      couplings(flow_couplings(layout, moving)),
+      matrix(layout, couplings) {}
+
+SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
+                                 const ModelParameters& parameters,
                                  std::unique_ptr<LinearSolver> solver)
-    : parameters_(parameters),
+    : surface_(&surface),
+      parameters_(parameters),
       moving_(parameters.surface_moves()),
-      p2_(mesh, LagrangeOrder::P2),
-      p1_(mesh, LagrangeOrder::P1),
-      layout_(make_layout(p2_, p1_, moving_)),
-      couplings_(flow_couplings(layout_, moving_)),
-      matrix_(layout_, couplings_),
+      system_(std::make_unique<System>(surface.mesh(), moving_)),
+      topology_revision_(surface.topology_revision()),
       solver_(std::move(solver)) {
   VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
+}
+
+void SurfaceFlowStep::follow_topology() {
+  if (surface_->topology_revision() == topology_revision_) return;
+  system_ = std::make_unique<System>(surface_->mesh(), moving_);
+  topology_revision_ = surface_->topology_revision();
+  pattern_analyzed_ = false;
+  last_solution_.resize(0);
 }
 
 Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
@@ -130,10 +144,15 @@ int SurfaceFlowStep::eliminable_constraints(const ModelParameters& parameters) {
   return parameters.surface_moves() && parameters.conserve_momentum ? 6 : 0;
 }
 
-void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementColoring& coloring,
-                               const ShapeOperatorField& B, const FlowStepInput& in) {
+void SurfaceFlowStep::assemble(const FlowStepInput& in) {
   const ModelParameters& par = parameters_;
-  const Index n2 = p2_.n_dofs();
+  const SurfaceGeometry& geometry = surface_->geometry();
+  const ShapeOperatorField& B = surface_->shape_operator();
+  const ScalarSpace& p2 = system_->p2;
+  const ScalarSpace& p1 = system_->p1;
+  const BlockLayout& layout = system_->layout;
+  SystemMatrix& matrix = system_->matrix;
+  const Index n2 = p2.n_dofs();
   const Real tau = in.tau;
   const Real s = par.s_tilde();
   const Real eps = par.eps;
@@ -142,15 +161,15 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
   const std::vector<int> start = moving_ ? std::vector<int>{0, 18, 21, 27}
                                          : std::vector<int>{0, 18, 21};
   const int n_local = moving_ ? kLocalMoving : kLocalStationary;
-  matrix_.set_zero();
-  rhs_ = VecX::Zero(layout_.size());
-  p1_mass_ = VecX::Zero(p1_.n_dofs());
+  matrix.set_zero();
+  rhs_ = VecX::Zero(layout.size());
+  p1_mass_ = VecX::Zero(p1.n_dofs());
 
-  for_each_element(coloring, [&](Index t) {
+  for_each_element(surface_->coloring(), [&](Index t) {
     LocalMatrix L = LocalMatrix::Zero(n_local, n_local);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(n_local);
     Eigen::Vector3d p1_local = Eigen::Vector3d::Zero();
-    const auto dofs = p2_.element_dofs(t);
+    const auto dofs = p2.element_dofs(t);
     const auto phi_e = element_values(*in.phi, dofs);
     const auto mu_e = element_values(*in.mu, dofs);
     const auto uold_e = element_vectors(*in.u_old, n2, dofs);
@@ -241,30 +260,27 @@ void SurfaceFlowStep::assemble(const SurfaceGeometry& geometry, const ElementCol
         p1_local += JxW * N1;
       }
     }
-    scatter(matrix_, t, couplings_, start, L);
-    scatter_rhs(rhs_, layout_, t, start, r);
+    scatter(matrix, t, system_->couplings, start, L);
+    scatter_rhs(rhs_, layout, t, start, r);
     if (!moving_) {
-      const auto& tri = p1_.mesh().triangle(t);
+      const auto& tri = p1.mesh().triangle(t);
       for (int c = 0; c < 3; ++c) p1_mass_[tri[c]] += p1_local[c];
     }
   });
 }
 
-FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
-                                      const ElementColoring& coloring, const ShapeOperatorField& B,
-                                      const FlowStepInput& input) {
+FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   VESICLE_CHECK(input.phi && input.mu && input.u_old && input.w && input.tau > 0,
                 "surface flow step: incomplete input");
+  follow_topology();
   FlowStepResult result;
   auto start = Clock::now();
-  assemble(geometry, coloring, B, input);
+  assemble(input);
   result.assembly_seconds = seconds_since(start);
 
   start = Clock::now();
-  // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
-  VecX x = last_solution_;
-  SolveStats stats;
-  const SparseMatrix& A = matrix_.matrix();
+  const BlockLayout& layout = system_->layout;
+  const SparseMatrix& A = system_->matrix.matrix();
   const bool constrained = !moving_ || eliminable_constraints(parameters_) > 0;
   Eigen::MatrixXd C;  // the constraints C^T x = g on the rows of one field
   VecX g;
@@ -272,7 +288,7 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
     // Momentum and angular momentum of u^n held at their target: the multipliers are a uniform
     // force and a torque density (the rows of C^T are their test functions).
     if (constrained) {
-      C = momentum_functionals(geometry);
+      C = momentum_functionals(surface_->geometry());
       g.resize(6);
       g << input.momenta.linear, input.momenta.angular;
     }
@@ -281,22 +297,27 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
     C = p1_mass_;
     g = VecX::Zero(1);
   }
+  SparseMatrix bordered;
+  VecX b;
   if (constrained) {
-    const Index first_row = layout_.offset(moving_ ? kU : kP);
-    VecX b(A.rows() + g.size());
+    bordered = bordered_matrix(A, layout.offset(moving_ ? kU : kP), C);
+    b.resize(A.rows() + g.size());
     b << rhs_, g;
-    solver_->factorize(bordered_matrix(A, first_row, C));
-    stats = solver_->solve(b, x);
+  }
+  const SparseMatrix& system = constrained ? bordered : A;
+  // A new pattern gets a new symbolic analysis (of the assembled values: MUMPS scales with them).
+  if (!pattern_analyzed_) solver_->analyze(system);
+  pattern_analyzed_ = true;
+  solver_->factorize(system);
+  // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
+  VecX x = last_solution_;
+  const SolveStats stats = solver_->solve(constrained ? b : rhs_, x);
+  if (moving_ && constrained) {
     const VecX lambda = x.tail(g.size());
-    if (moving_) {
-      result.constraint_force = lambda.head<3>().norm();
-      result.constraint_torque = lambda.tail<3>().norm();
-      // The multipliers' force -C lambda does the work -lambda . C^T u^n = -lambda . g.
-      result.constraint_power = -lambda.dot(g);
-    }
-  } else {
-    solver_->factorize(A);
-    stats = solver_->solve(rhs_, x);
+    result.constraint_force = lambda.head<3>().norm();
+    result.constraint_torque = lambda.tail<3>().norm();
+    // The multipliers' force -C lambda does the work -lambda . C^T u^n = -lambda . g.
+    result.constraint_power = -lambda.dot(g);
   }
   last_solution_ = x;
   result.solve_seconds = seconds_since(start);
@@ -304,13 +325,13 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
   result.relative_residual = stats.relative_residual;
   VESICLE_CHECK(x.allFinite(), "surface flow step: the solution contains NaN or Inf");
 
-  result.u = x.segment(layout_.offset(kU), layout_.field_size(kU));
-  result.p = x.segment(layout_.offset(kP), layout_.field_size(kP));
+  result.u = x.segment(layout.offset(kU), layout.field_size(kU));
+  result.p = x.segment(layout.offset(kP), layout.field_size(kP));
   if (moving_) {
-    result.H = x.segment(layout_.offset(kH), layout_.field_size(kH));
-    result.Y = x.segment(layout_.offset(kY), layout_.field_size(kY));
+    result.H = x.segment(layout.offset(kH), layout.field_size(kH));
+    result.Y = x.segment(layout.offset(kY), layout.field_size(kY));
   } else {
-    result.lambda = x.segment(layout_.offset(kLambda), layout_.field_size(kLambda));
+    result.lambda = x.segment(layout.offset(kLambda), layout.field_size(kLambda));
   }
   return result;
 }
@@ -318,9 +339,9 @@ FlowStepResult SurfaceFlowStep::solve(const SurfaceGeometry& geometry,
 namespace {
 
 // One solve of the mesh equations with zero normal motion on the given surface: returns (H, Y).
-std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
-                                           const ElementColoring& coloring, LinearSolver& solver) {
-  const ScalarSpace p2(geometry.mesh(), LagrangeOrder::P2);
+std::pair<VecX, VecX> solve_mesh_equations(const DiscreteSurface& surface, LinearSolver& solver) {
+  const SurfaceGeometry& geometry = surface.geometry();
+  const ScalarSpace p2(surface.mesh(), LagrangeOrder::P2);
   const BlockLayout layout({{"H", &p2, 1}, {"Y", &p2, 3}});
   std::vector<BlockCoupling> couplings = all_components(layout, 0, 1);
   const auto yh = all_components(layout, 1, 0);
@@ -330,7 +351,7 @@ std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
   SystemMatrix A(layout, couplings);
   VecX rhs = VecX::Zero(layout.size());
   const std::vector<int> start{0, 6};
-  for_each_element(coloring, [&](Index t) {
+  for_each_element(surface.coloring(), [&](Index t) {
     LocalMatrix L = LocalMatrix::Zero(24, 24);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(24);
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
@@ -350,25 +371,24 @@ std::pair<VecX, VecX> solve_mesh_equations(const SurfaceGeometry& geometry,
 
 }  // namespace
 
-MeshRelaxation relax_mesh(SurfaceGeometry& geometry, const ElementColoring& coloring,
-                          Real tolerance, int max_iterations) {
+MeshRelaxation relax_mesh(DiscreteSurface& surface, Real tolerance, int max_iterations) {
   auto solver = make_linear_solver("mumps");
   MeshRelaxation result;
   for (int it = 0; it < max_iterations; ++it) {
-    auto [H, Y] = solve_mesh_equations(geometry, coloring, *solver);
+    auto [H, Y] = solve_mesh_equations(surface, *solver);
     const Points update = to_points(Y);
     result.H = std::move(H);
     result.iterations = it + 1;
     result.last_max_update = update.rowwise().norm().maxCoeff();
-    geometry.move_nodes(update);
+    surface.move_nodes(update);
     if (result.last_max_update < tolerance) break;
   }
   return result;
 }
 
-VecX discrete_mean_curvature(const SurfaceGeometry& geometry, const ElementColoring& coloring) {
+VecX discrete_mean_curvature(const DiscreteSurface& surface) {
   auto solver = make_linear_solver("mumps");
-  return solve_mesh_equations(geometry, coloring, *solver).first;
+  return solve_mesh_equations(surface, *solver).first;
 }
 
 }  // namespace vesicle

@@ -39,10 +39,6 @@ void for_each_column(Diagnostics& d, F&& f) {
 }
 }  // namespace
 
-Real StepDiagnostics::physical_energy_rate() const {
-  return std::max({std::abs(E_rate_ch), std::abs(E_rate_kinetic), std::abs(E_rate_normal)});
-}
-
 std::vector<std::string> StepDiagnostics::columns() {
   std::vector<std::string> names;
   const StepDiagnostics d;

@@ -50,9 +50,6 @@ struct StepDiagnostics {
   Real ch_assembly_s = 0, ch_solve_s = 0, flow_assembly_s = 0, flow_solve_s = 0;
   Real geometry_s = 0, measure_s = 0, step_s = 0;
 
-  /// The largest |E_rate| of the physical stages: Cahn-Hilliard, kinetic and normal motion.
-  Real physical_energy_rate() const;
-
   static std::vector<std::string> columns();
   std::vector<double> values() const;
   /// The inverse of values() (a checkpoint stores the diagnostics of its step this way).

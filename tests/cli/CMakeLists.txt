@@ -537,13 +537,13 @@ foreach(command sweep plot render)
   vesicle_cli_test(cli_${command}_help ARGS ${command} --help STDOUT "Usage: .* ${command} ")
 endforeach()
 
-# ---- vesicle bench: level 2 (flow system 7 * 642 + 162 = 4656 unknowns), 2 steps ----
+# ---- vesicle bench: level 2 (flow system 7 * 642 + 162 + 6 momentum multipliers = 4662 unknowns), 2 steps ----
 vesicle_cli_test(cli_bench_json
   ARGS bench --level 2 --steps 2 --json --csv bench.csv
   STDOUT "^{\n.*\n}\n$" STDOUT_FILE bench.json FIXTURES_SETUP cli_bench_json)
 vesicle_cli_python_check(cli_bench_json_checks cli_bench_json
   ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.py bench.json bench.csv --level 2 --steps 2
-  --unknowns-flow 4656)
+  --unknowns-flow 4662)
 
 # ---- checkpoint and restart (docs/checkpoints.md) ----
 # A run of 8 steps, and a run of 4 steps restarted to 8, give identical diagnostics (but the
