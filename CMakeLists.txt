@@ -13,6 +13,7 @@ option(VESICLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(VESICLE_BUILD_TESTS "Build the test suite" ON)
 option(VESICLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VESICLE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; docs/fuzzing.md)" OFF)
+option(VESICLE_BUILD_PYTHON "Build the Python module vesicle into <build dir>/python (docs/python.md)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VESICLE_SANITIZE)
@@ -36,6 +37,18 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+if(VESICLE_BUILD_PYTHON)
+  # Debian's /usr/bin/python3 (the one whose numpy, matplotlib and pytest setup.sh installs),
+  # not another python3 earlier on PATH.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  # The folder libraries end up in a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  set(VESICLE_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+      CACHE STRING "Where `cmake --install` puts the Python module, relative to the prefix")
+endif()
 # SuiteSparse 5 (Debian 12) ships no CMake or pkg-config files for UMFPACK.
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
@@ -53,6 +66,7 @@ add_library(MUMPS::dmumps_seq INTERFACE IMPORTED)
 set_target_properties(MUMPS::dmumps_seq PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${MUMPS_INCLUDE_DIR}
                       INTERFACE_LINK_LIBRARIES "${MUMPS_DMUMPS_LIBRARY};${MUMPS_COMMON_LIBRARY};${MUMPS_PORD_LIBRARY};${MUMPS_MPISEQ_LIBRARY}")
 
+include(GNUInstallDirs)
 configure_file(src/common/version.hpp.in ${PROJECT_BINARY_DIR}/generated/common/version.hpp @ONLY)
 
 # One library per folder; each links only the folders below it (STYLE.md layout rule,
@@ -68,6 +82,15 @@ add_subdirectory(src/models)
 add_subdirectory(src/time)
 add_subdirectory(src/analysis)
 add_subdirectory(src/cli)
+if(VESICLE_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
+
+# `cmake --install build/release --prefix DIR`: DIR/bin/vesicle, the Python module in
+# DIR/${VESICLE_PYTHON_INSTALL_DIR}, and the documentation and examples in DIR/share/doc/vesicle.
+install(FILES README.md LICENSE CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
 if(VESICLE_BUILD_TESTS)
   enable_testing()

@@ -20,6 +20,6 @@ foreach(target IN LISTS fuzz_targets)
   target_link_libraries(${program} PRIVATE vesicle_io)
   # The real simulation schema lives in cli/, which io may not use; fuzz/ is outside the layers.
   if(target STREQUAL "config_reader")
-    target_sources(${program} PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/simulation_keys.cpp)
+    target_sources(${program} PRIVATE ${PROJECT_SOURCE_DIR}/src/time/simulation_keys.cpp)
   endif()
 endforeach()

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 #include "common/error.hpp"
 #include "fuzz_checks.hpp"
 #include "io/config/config.hpp"

@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas0-serial libmumps-seq-dev libmetis-dev zlib1g-dev
-  python3 python3-numpy python3-matplotlib python3-vtk9
+  python3 python3-dev python3-numpy python3-matplotlib python3-vtk9 pybind11-dev python3-pytest
 )
 # libFuzzer ships in libclang-rt-14-dev; clang needs libomp for find_package(OpenMP).
 if [[ $preset == fuzz ]]; then packages+=(clang libclang-rt-14-dev libomp-14-dev); fi

@@ -2,11 +2,9 @@ add_executable(vesicle
   main.cpp
   bench_command.cpp
   run_command.cpp
-  simulation_setup.cpp
   verify_command.cpp
   mesh_command.cpp
   config_command.cpp
-  simulation_keys.cpp
   plot_command.cpp
   render_command.cpp
   sweep_command.cpp
@@ -17,3 +15,4 @@ add_executable(vesicle
 target_link_libraries(vesicle PRIVATE vesicle_analysis vesicle_time vesicle_models vesicle_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 # plot, render and critical-times run the Python scripts of the source tree (tools/python).
 target_compile_definitions(vesicle PRIVATE VESICLE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/tools/python")
+install(TARGETS vesicle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/simulation_keys.hpp"
-#include "cli/simulation_setup.hpp"
+#include "time/simulation_keys.hpp"
+#include "time/simulation_setup.hpp"
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
 #include "io/atomic_file.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 #include "io/config/config_reader.hpp"
 #include "io/config/config_reference.hpp"
 #include "io/config/config_writer.hpp"

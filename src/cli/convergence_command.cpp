@@ -13,8 +13,8 @@
 
 #include "analysis/convergence_study.hpp"
 #include "cli/child_process.hpp"
-#include "cli/simulation_keys.hpp"
-#include "cli/simulation_setup.hpp"
+#include "time/simulation_keys.hpp"
+#include "time/simulation_setup.hpp"
 #include "common/error.hpp"
 #include "common/observed_order.hpp"
 #include "io/atomic_file.hpp"

@@ -25,7 +25,7 @@
 
 #include "cli/child_process.hpp"
 #include "cli/run_command.hpp"
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 #include "common/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config/config_reader.hpp"

@@ -3,10 +3,10 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/stopwatch.hpp"
 
 namespace vesicle {
 
@@ -66,57 +66,73 @@ bool advance(Simulation& simulation, TimeStepController& controller, Real t_end,
 
 }  // namespace
 
+RunLoop::RunLoop(Simulation& simulation, SimulationOutput* output, StopCriteria criteria,
+                 TimeStepController& controller, RunHooks hooks)
+    : simulation_(simulation),
+      output_(output),
+      criteria_(criteria),
+      controller_(controller),
+      hooks_(std::move(hooks)),
+      start_(Clock::now()) {}
+
+std::optional<StopReason> RunLoop::stop_before_step() const {
+  if (hooks_.interrupt && hooks_.interrupt->load()) return StopReason::interrupted;
+  // Steps end at t_end up to round-off of the accumulated time.
+  const Real t_stop = criteria_.t_end - 1e-9 * controller_.settings().tau;
+  if (simulation_.time() >= t_stop) return StopReason::end_time;
+  if (criteria_.max_steps > 0 && simulation_.step_count() >= criteria_.max_steps) {
+    return StopReason::max_steps;
+  }
+  return std::nullopt;
+}
+
+std::optional<StopReason> RunLoop::step() {
+  const Real E_previous = simulation_.diagnostics().E_total;
+  if (!advance(simulation_, controller_, criteria_.t_end, hooks_, result_)) {
+    return StopReason::failure;
+  }
+  const StepDiagnostics& d = simulation_.diagnostics();
+  if (output_) output_->record(simulation_);
+  if (hooks_.on_step) hooks_.on_step(simulation_);
+  if (d.K_min < criteria_.K0) {
+    result_.T = d.t;
+    return StopReason::critical_time;
+  }
+  if (d.E_K < criteria_.kinetic_tolerance &&
+      std::abs(d.E_total - E_previous) / d.tau < criteria_.energy_rate_tolerance) {
+    return StopReason::equilibrium;
+  }
+  CheckpointWriter* checkpoints = hooks_.checkpoints;
+  if (checkpoints && checkpoints->interval() > 0 &&
+      simulation_.step_count() % checkpoints->interval() == 0) {
+    checkpoints->write(simulation_, controller_);
+    checkpointed_step_ = simulation_.step_count();
+    simulation_.refresh_solvers();
+  }
+  return std::nullopt;
+}
+
+const RunResult& RunLoop::finish(StopReason reason) {
+  result_.reason = reason;
+  if (output_ && simulation_.step_count() > 0) output_->record_fields_if_missing(simulation_);
+  if (hooks_.checkpoints && simulation_.step_count() != checkpointed_step_) {
+    hooks_.checkpoints->write(simulation_, controller_);
+    checkpointed_step_ = simulation_.step_count();
+  }
+  result_.wall_seconds = seconds_since(start_);
+  return result_;
+}
+
 RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
                          const StopCriteria& criteria, TimeStepController& controller,
                          const RunHooks& hooks) {
-  const auto start = std::chrono::steady_clock::now();
-  RunResult result;
-  // Steps end at t_end up to round-off of the accumulated time.
-  const Real t_stop = criteria.t_end - 1e-9 * controller.settings().tau;
-  CheckpointWriter* checkpoints = hooks.checkpoints;
-  Index checkpointed_step = -1;  // the stop needs no second checkpoint of the same step
+  RunLoop loop(simulation, &output, criteria, controller, hooks);
   while (true) {
-    if (hooks.interrupt && hooks.interrupt->load()) {
-      result.reason = StopReason::interrupted;
-      break;
+    if (const std::optional<StopReason> reason = loop.stop_before_step()) {
+      return loop.finish(*reason);
     }
-    if (simulation.time() >= t_stop) {
-      result.reason = StopReason::end_time;
-      break;
-    }
-    if (criteria.max_steps > 0 && simulation.step_count() >= criteria.max_steps) {
-      result.reason = StopReason::max_steps;
-      break;
-    }
-    const Real E_previous = simulation.diagnostics().E_total;
-    if (!advance(simulation, controller, criteria.t_end, hooks, result)) break;
-    const StepDiagnostics& d = simulation.diagnostics();
-    output.record(simulation);
-    if (hooks.on_step) hooks.on_step(simulation);
-    if (d.K_min < criteria.K0) {
-      result.reason = StopReason::critical_time;
-      result.T = d.t;
-      break;
-    }
-    if (d.E_K < criteria.kinetic_tolerance &&
-        std::abs(d.E_total - E_previous) / d.tau < criteria.energy_rate_tolerance) {
-      result.reason = StopReason::equilibrium;
-      break;
-    }
-    if (checkpoints && checkpoints->interval() > 0 &&
-        simulation.step_count() % checkpoints->interval() == 0) {
-      checkpoints->write(simulation, controller);
-      checkpointed_step = simulation.step_count();
-      simulation.refresh_solvers();
-    }
+    if (const std::optional<StopReason> reason = loop.step()) return loop.finish(*reason);
   }
-  if (simulation.step_count() > 0) output.record_fields_if_missing(simulation);
-  if (checkpoints && simulation.step_count() != checkpointed_step) {
-    checkpoints->write(simulation, controller);
-  }
-  result.wall_seconds =
-      std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-  return result;
 }
 
 }  // namespace vesicle

@@ -48,11 +48,52 @@ struct RunHooks {
   CheckpointWriter* checkpoints = nullptr;
 };
 
+/// The run loop one step at a time, for a driver that acts between steps (the Python module):
+/// run_simulation is `while (!stop_before_step() && !step()) {}` then finish().
+///
+/// Each accepted step is recorded in the output (if any) and, every checkpoint interval, in a
+/// checkpoint after which the solvers are refreshed. The steps have the controller's tau, the
+/// last one shortened to end at t_end. A step that throws vesicle::Error is retried with the
+/// controller's retry tau up to max_retries times; then it fails for good ("failure", with the
+/// message in result()).
+class RunLoop {
+ public:
+  /// `output` may be null (nothing is written); the simulation, output and controller must
+  /// outlive the loop.
+  RunLoop(Simulation& simulation, SimulationOutput* output, StopCriteria criteria,
+          TimeStepController& controller, RunHooks hooks = {});
+
+  /// The rule that stops the run before another step: interrupted, end_time or max_steps.
+  std::optional<StopReason> stop_before_step() const;
+  /// One accepted step; the rule that stops the run after it (failure, critical_time,
+  /// equilibrium), if any. After a failure the state is that of the last good step.
+  std::optional<StopReason> step();
+  /// Ends the run with `reason`: the final snapshot if missing and a checkpoint of the current
+  /// step if none was written at it. Returns result() with the reason and the wall time.
+  const RunResult& finish(StopReason reason);
+
+  /// What the loop counted so far (retries, rejections, the failure message, T).
+  const RunResult& result() const { return result_; }
+  /// The stopping rules; a driver may change them between steps (a new end time).
+  StopCriteria& criteria() { return criteria_; }
+  const StopCriteria& criteria() const { return criteria_; }
+  /// The hooks; a driver may change them between steps.
+  RunHooks& hooks() { return hooks_; }
+
+ private:
+  Simulation& simulation_;
+  SimulationOutput* output_;
+  StopCriteria criteria_;
+  TimeStepController& controller_;
+  RunHooks hooks_;
+  RunResult result_;
+  Clock::time_point start_;
+  Index checkpointed_step_ = -1;  // the stop needs no second checkpoint of the same step
+};
+
 /// Runs from the simulation's current state until a stopping rule fires, recording every
-/// accepted step in `output`. The steps have the controller's tau, the last one shortened to
-/// end at t_end. A step that throws vesicle::Error is retried with the controller's retry tau
-/// up to max_retries times; then the run ends with reason "failure" and the message. The
-/// output and the checkpoints keep every completed step.
+/// accepted step in `output` (see RunLoop). The output and the checkpoints keep every
+/// completed step.
 RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
                          const StopCriteria& criteria, TimeStepController& controller,
                          const RunHooks& hooks = {});

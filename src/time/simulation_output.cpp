@@ -79,29 +79,35 @@ void SimulationOutput::write_fields(const Simulation& simulation) {
   last_field_step_ = simulation.step_count();
 }
 
-void write_simulation_vtu(const std::filesystem::path& path, const Simulation& simulation) {
+NodalCurvature nodal_normal_and_gaussian_curvature(const Simulation& simulation) {
   const TriangleMesh& mesh = simulation.mesh();
   const SurfaceGeometry& geometry = simulation.geometry();
-  const SurfaceFields& f = simulation.fields();
   const Index n = mesh.n_p2_nodes();
-  // Nodal normal and Gaussian curvature: average over the elements around each node.
-  Points nu = Points::Zero(n, 3);
-  VecX K = VecX::Zero(n);
+  NodalCurvature c{Points::Zero(n, 3), VecX::Zero(n)};
   VecX count = VecX::Zero(n);
   const Eigen::MatrixX2d ref = lagrange_nodes(LagrangeOrder::P2);
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
     const auto dofs = mesh.p2_nodes(t);
     for (int a = 0; a < 6; ++a) {
       const QuadraturePointGeometry g = geometry.evaluate(t, ref.row(a).transpose());
-      nu.row(dofs[a]) += g.nu.transpose();
-      K[dofs[a]] += g.K;
+      c.nu.row(dofs[a]) += g.nu.transpose();
+      c.K[dofs[a]] += g.K;
       count[dofs[a]] += 1;
     }
   }
   for (Index i = 0; i < n; ++i) {
-    nu.row(i).normalize();
-    K[i] /= count[i];
+    c.nu.row(i).normalize();
+    c.K[i] /= count[i];
   }
+  return c;
+}
+
+void write_simulation_vtu(const std::filesystem::path& path, const Simulation& simulation) {
+  const TriangleMesh& mesh = simulation.mesh();
+  const SurfaceGeometry& geometry = simulation.geometry();
+  const SurfaceFields& f = simulation.fields();
+  const Index n = mesh.n_p2_nodes();
+  const auto [nu, K] = nodal_normal_and_gaussian_curvature(simulation);
   const Points u = to_points(f.u);
   Points u_tangential(n, 3);
   VecX u_normal(n), u_tangential_norm(n);

@@ -41,6 +41,14 @@ class SimulationOutput {
   Index last_field_step_ = -1;
 };
 
+/// The unit normal and the Gaussian curvature at each P2 node, averaged over the elements
+/// around it (what the VTU files show as nu and K).
+struct NodalCurvature {
+  Points nu;  ///< n_p2_nodes x 3, outward
+  VecX K;     ///< n_p2_nodes
+};
+NodalCurvature nodal_normal_and_gaussian_curvature(const Simulation& simulation);
+
 /// Writes the fields of the simulation's current state to a .vtu file: phi, mu, u, P u (the
 /// tangential velocity), |P u|, u.nu, p (P1, interpolated to the edge nodes), H, K and the
 /// normal nu (K and nu averaged at each node over its elements).

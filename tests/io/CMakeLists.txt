@@ -5,7 +5,7 @@ vesicle_add_test(io_mesh_reader_test LABEL quick
     mesh_reader_test.cpp
     mesh_reader_errors_test.cpp
   LIBS vesicle_io GTest::gmock)
-vesicle_add_test(io_config_test LABEL quick SOURCES config/suggestion_test.cpp config/config_schema_test.cpp config/config_reader_test.cpp config/config_writer_test.cpp config/config_reference_test.cpp config/simulation_key_ranges_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/simulation_keys.cpp LIBS vesicle_io)
+vesicle_add_test(io_config_test LABEL quick SOURCES config/suggestion_test.cpp config/config_schema_test.cpp config/config_reader_test.cpp config/config_writer_test.cpp config/config_reference_test.cpp config/simulation_key_ranges_test.cpp ${PROJECT_SOURCE_DIR}/src/time/simulation_keys.cpp LIBS vesicle_io)
 # output writers (VTU, PVD, CSV, atomic files)
 vesicle_add_test(io_output_test LABEL quick SOURCES vtk_writer_test.cpp csv_writer_test.cpp record_file_test.cpp LIBS vesicle_io)
 # The real VTK library (Debian package python3-vtk9) reads a sample written at test time.

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 
 namespace vesicle {
 namespace {
@@ -64,7 +64,7 @@ TEST(MarkdownReference, MatchesTheCommittedDocs) {
   if (contents.str() != generated) {
     const std::filesystem::path fresh = std::filesystem::absolute("configuration.md");
     std::ofstream(fresh) << generated;
-    FAIL() << committed << " is missing or out of date with the key declarations (src/cli/simulation_keys.cpp)."
+    FAIL() << committed << " is missing or out of date with the key declarations (src/time/simulation_keys.cpp)."
            << " Regenerate it: cp " << fresh << " " << committed;
   }
 }

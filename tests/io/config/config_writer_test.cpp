@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 #include "config_test_support.hpp"
 #include "io/config/config_reader.hpp"
 

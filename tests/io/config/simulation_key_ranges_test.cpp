@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 #include "config_test_support.hpp"
 #include "io/config/config.hpp"
 #include "io/config/config_reader.hpp"

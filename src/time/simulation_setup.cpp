@@ -1,4 +1,4 @@
-#include "cli/simulation_setup.hpp"
+#include "time/simulation_setup.hpp"
 
 #include "common/error.hpp"
 #include "io/mesh_reader.hpp"
@@ -6,7 +6,7 @@
 #include "mesh/icosphere.hpp"
 #include "mesh/torus.hpp"
 
-namespace vesicle::cli {
+namespace vesicle {
 
 namespace {
 
@@ -45,8 +45,8 @@ InitialPhase initial_phase(const std::string& name) {
 
 }  // namespace
 
-SimulationSetup make_simulation_setup(const Config& c) {
-  SimulationSetup setup{make_surface(c), {}, {}, {}};
+SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMeshData> surface) {
+  SimulationSetup setup{surface ? std::move(*surface) : make_surface(c), {}, {}, {}};
   setup.output_interval = static_cast<int>(c.get_int("output_interval"));
   ModelParameters& m = setup.settings.model;
   m.eps = c.get_real("eps");
@@ -97,4 +97,4 @@ SimulationSetup make_simulation_setup(const Config& c) {
   return setup;
 }
 
-}  // namespace vesicle::cli
+}  // namespace vesicle

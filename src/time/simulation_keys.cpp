@@ -1,4 +1,4 @@
-#include "cli/simulation_keys.hpp"
+#include "time/simulation_keys.hpp"
 
 #include "common/error.hpp"
 #include "io/config/config.hpp"

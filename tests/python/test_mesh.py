@@ -1,0 +1,58 @@
+"""vesicle.Mesh: a surface from arrays, with the checks of the mesh readers."""
+import numpy as np
+import pytest
+
+import vesicle
+
+
+def icosphere_arrays():
+    """The vertices and vertex triangles of the level-1 icosphere, from a Simulation."""
+    sim = vesicle.Simulation(level=1, pre_relax_steps=0)
+    n_vertices = int(sim.triangles[:, :3].max()) + 1
+    return np.array(sim.nodes[:n_vertices]), np.array(sim.triangles[:, :3])
+
+
+def test_round_trip_of_the_arrays():
+    vertices, triangles = icosphere_arrays()
+    mesh = vesicle.Mesh(vertices, triangles)
+    assert mesh.n_vertices == 42
+    assert np.array_equal(mesh.nodes[:42], vertices)
+    assert np.array_equal(mesh.triangles[:, :3], triangles)
+    # Linear input: each edge node is the midpoint of its edge.
+    t = mesh.triangles
+    assert np.array_equal(mesh.nodes[t[:, 3]], 0.5 * (mesh.nodes[t[:, 0]] + mesh.nodes[t[:, 1]]))
+
+
+def test_simulation_on_a_mesh_from_arrays():
+    vertices, triangles = icosphere_arrays()
+    sim = vesicle.Simulation(mesh=vesicle.Mesh(1.2 * vertices, triangles), pre_relax_steps=5,
+                             max_steps=2)
+    assert sim.run() == "max_steps"
+    assert sim.triangles.shape == (80, 6)
+    assert np.abs(sim.nodes).max() == pytest.approx(1.2, rel=0.05)
+
+
+def test_open_surface_is_rejected_naming_the_edge():
+    vertices, triangles = icosphere_arrays()
+    with pytest.raises(vesicle.Error, match=r"vesicle\.Mesh: .*not closed.*numbered from 0 in array order"):
+        vesicle.Mesh(vertices, triangles[1:])
+
+
+def test_inconsistent_orientation_is_rejected():
+    vertices, triangles = icosphere_arrays()
+    flipped = triangles.copy()
+    flipped[0] = flipped[0, ::-1]
+    with pytest.raises(vesicle.Error, match=r"vesicle\.Mesh: .*orient"):
+        vesicle.Mesh(vertices, flipped)
+
+
+def test_bad_shapes_and_indices():
+    vertices, triangles = icosphere_arrays()
+    with pytest.raises(vesicle.Error, match=r"vertices must be an n x 3 array"):
+        vesicle.Mesh(vertices[:, :2], triangles)
+    with pytest.raises(vesicle.Error, match=r"triangles must hold integers"):
+        vesicle.Mesh(vertices, triangles.astype(float))
+    bad = triangles.copy()
+    bad[5, 1] = 42
+    with pytest.raises(vesicle.Error, match=r"triangle 5 has vertex index 42, expected 0 to 41"):
+        vesicle.Mesh(vertices, bad)
