@@ -44,8 +44,6 @@ if(VESICLE_BUILD_PYTHON)
     set(Python_EXECUTABLE /usr/bin/python3)
   endif()
   find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
-  # The folder libraries end up in a shared object.
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   set(VESICLE_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
       CACHE STRING "Where `cmake --install` puts the Python module, relative to the prefix")
 endif()
@@ -83,6 +81,11 @@ add_subdirectory(src/time)
 add_subdirectory(src/analysis)
 add_subdirectory(src/cli)
 if(VESICLE_BUILD_PYTHON)
+  # The folder libraries end up in the module's shared object too (the programs and tests keep
+  # their usual flags).
+  foreach(folder mesh fe linalg geometry assembly io models time analysis)
+    set_target_properties(vesicle_${folder} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endforeach()
   add_subdirectory(src/python)
 endif()
 

@@ -32,7 +32,7 @@ def plot(rows, path):
     t = [r["t"] for r in rows]
     fig, ax = plt.subplots(figsize=(6, 4))
     for name in ("E_K", "E_GL", "E_H", "E_total"):
-        ax.plot(t, [max(r[name], 1e-16) for r in rows], label=name)
+        ax.plot(t, [r[name] if r[name] > 0 else float("nan") for r in rows], label=name)
     ax.set_yscale("log")
     ax.set_xlabel("t")
     ax.set_ylabel("energy")

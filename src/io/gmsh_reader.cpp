@@ -335,10 +335,7 @@ class GmshParser {
     const std::string note =
         " (vertices: triangle corner nodes numbered from 0 in $Nodes order; triangles numbered "
         "from 0 in $Elements order)";
-    // Node rows of every triangle; roles: 0 unused, 1 corner, 2 edge node.
     std::vector<std::array<std::size_t, 6>> rows(triangles_.size());
-    std::vector<int> role(nodes_.size(), 0);
-    std::vector<std::size_t> role_triangle(nodes_.size(), 0);
     for (std::size_t t = 0; t < triangles_.size(); ++t) {
       const Triangle& tri = triangles_[t];
       for (int k = 0; k < tri.n_nodes; ++k) {
@@ -347,79 +344,20 @@ class GmshParser {
                                                  << ": element " << tri.tag << " references node "
                                                  << tri.nodes[k] << ", which is not in $Nodes");
         rows[t][k] = it->second;
-        const int wanted = k < 3 ? 1 : 2;
-        int& r = role[it->second];
-        if (r != 0 && r != wanted) {
-          const Triangle& other = triangles_[role_triangle[it->second]];
-          VESICLE_THROW(file_line(tri.line)
-                        << ": node " << tri.nodes[k] << " is "
-                        << (k < 3 ? "a corner" : "an edge node") << " of element " << tri.tag
-                        << " but " << (k < 3 ? "an edge node" : "a corner") << " of element "
-                        << other.tag << " (line " << other.line << ")");
-        }
-        if (r == 0) role_triangle[it->second] = t;
-        r = wanted;
       }
     }
-    std::vector<Index> vertex_of(nodes_.size(), -1);
-    Index n_vertices = 0;
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      if (role[i] == 1) vertex_of[i] = n_vertices++;
-    }
-    std::vector<TriangleMesh::Triangle> mesh_triangles(triangles_.size());
-    for (std::size_t t = 0; t < triangles_.size(); ++t) {
-      for (int k = 0; k < 3; ++k) mesh_triangles[t][k] = vertex_of[rows[t][k]];
-    }
-    SurfaceMeshData data{
-        build_closed_surface_mesh(in_.path(), note, n_vertices, std::move(mesh_triangles)),
-        Points()};
-    const TriangleMesh& mesh = data.mesh;
-    data.nodes.resize(mesh.n_p2_nodes(), 3);
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      if (vertex_of[i] >= 0) data.nodes.row(vertex_of[i]) = nodes_[i].x.transpose();
-    }
-    const bool quadratic = triangles_.front().n_nodes == 6;
-    if (!quadratic) {
-      for (Index e = 0; e < mesh.n_edges(); ++e) {
-        const auto& edge = mesh.edge(e);
-        data.nodes.row(n_vertices + e) = 0.5 * (data.nodes.row(edge[0]) + data.nodes.row(edge[1]));
-      }
-    } else {
-      // Each edge gets the edge node named by its first triangle; the second must agree, and
-      // no node may serve two edges.
-      constexpr std::size_t unset = static_cast<std::size_t>(-1);
-      std::vector<std::size_t> edge_row(mesh.n_edges(), unset);
-      std::vector<std::size_t> edge_first(mesh.n_edges(), 0);
-      std::unordered_map<std::size_t, Index> row_edge;
-      for (std::size_t t = 0; t < triangles_.size(); ++t) {
-        const Triangle& tri = triangles_[t];
-        for (int j = 0; j < 3; ++j) {
-          const Index e = mesh.triangle_edge(static_cast<Index>(t), j);
-          const std::size_t row = rows[t][3 + j];
-          if (edge_row[e] == unset) {
-            const auto [it, inserted] = row_edge.try_emplace(row, e);
-            VESICLE_CHECK(inserted, file_line(tri.line)
-                                        << ": node " << tri.nodes[3 + j]
-                                        << " is the edge node of edge (" << tri.nodes[j] << ", "
-                                        << tri.nodes[(j + 1) % 3] << ") of element " << tri.tag
-                                        << " and of another edge; expected one edge node per edge");
-            edge_row[e] = row;
-            edge_first[e] = t;
-            data.nodes.row(n_vertices + e) = nodes_[row].x.transpose();
-          } else if (edge_row[e] != row) {
-            const Triangle& other = triangles_[edge_first[e]];
-            VESICLE_THROW(file_line(tri.line)
-                          << ": inconsistent edge nodes: element " << tri.tag << " gives edge ("
-                          << tri.nodes[j] << ", " << tri.nodes[(j + 1) % 3] << ") the edge node "
-                          << tri.nodes[3 + j] << " but element " << other.tag << " (line "
-                          << other.line << ") gives it node " << node_tags_[edge_row[e]]
-                          << "; expected shared edge nodes");
-          }
-        }
-      }
-    }
-    check_surface_geometry_noted(mesh, data.nodes, in_.path(), note);
-    return data;
+    std::vector<Vec3> positions(nodes_.size());
+    for (std::size_t i = 0; i < nodes_.size(); ++i) positions[i] = nodes_[i].x;
+    P2SurfaceNames names;
+    names.location = [&](std::size_t t) { return file_line(triangles_[t].line); };
+    names.triangle = [&](std::size_t t) { return "element " + std::to_string(triangles_[t].tag); };
+    names.other_triangle = [&](std::size_t t) {
+      return "element " + std::to_string(triangles_[t].tag) + " (line " +
+             std::to_string(triangles_[t].line) + ")";
+    };
+    names.node = [&](std::size_t row) { return std::to_string(node_tags_[row]); };
+    return build_p2_surface(in_.path(), note, positions, rows,
+                            triangles_.front().n_nodes == 6, names);
   }
 
   LineReader& in_;

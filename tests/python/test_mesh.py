@@ -54,5 +54,33 @@ def test_bad_shapes_and_indices():
         vesicle.Mesh(vertices, triangles.astype(float))
     bad = triangles.copy()
     bad[5, 1] = 42
-    with pytest.raises(vesicle.Error, match=r"triangle 5 has vertex index 42, expected 0 to 41"):
+    with pytest.raises(vesicle.Error, match=r"triangle 5 has node index 42, expected 0 to 41"):
         vesicle.Mesh(vertices, bad)
+
+
+def test_six_node_triangles_keep_their_edge_nodes():
+    sim = vesicle.Simulation(level=1, pre_relax_steps=0)
+    nodes, triangles = np.array(sim.nodes), np.array(sim.triangles)
+    mesh = vesicle.Mesh(nodes, triangles)
+    assert np.array_equal(mesh.nodes, nodes)  # the icosphere's curved edge nodes, not midpoints
+    assert np.array_equal(mesh.triangles, triangles)
+    # The same surface with its nodes in another order reads back to the same positions.
+    order = np.random.default_rng(1).permutation(len(nodes))
+    inverse = np.argsort(order)
+    shuffled = vesicle.Mesh(nodes[order], inverse[triangles])
+    assert np.array_equal(shuffled.nodes[shuffled.triangles], nodes[triangles])
+    run = vesicle.Simulation(mesh=mesh, pre_relax_steps=5, max_steps=1)
+    assert run.run() == "max_steps"
+
+
+def test_six_node_triangles_that_disagree_on_an_edge_node_are_rejected():
+    sim = vesicle.Simulation(level=1, pre_relax_steps=0)
+    nodes, triangles = np.array(sim.nodes), np.array(sim.triangles)
+    bad = triangles.copy()
+    bad[0, 3] = bad[1, 4] if bad[1, 4] != bad[0, 3] else bad[1, 5]
+    with pytest.raises(vesicle.Error, match=r"vesicle\.Mesh: .*(edge node|inconsistent edge nodes).*triangle"):
+        vesicle.Mesh(nodes, bad)
+    corner_as_edge = triangles.copy()
+    corner_as_edge[0, 3] = triangles[1, 0]
+    with pytest.raises(vesicle.Error, match=r"vesicle\.Mesh: node \d+ is .* of triangle \d+ but"):
+        vesicle.Mesh(nodes, corner_as_edge)
