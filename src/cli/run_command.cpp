@@ -56,7 +56,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-void run(const RunOptions& options) {
+void run_command(const RunOptions& options) {
   const auto notice = [](const std::string& text) { fmt::print(stderr, "vesicle: {}\n", text); };
   std::unique_ptr<SimulationRun> run;
   if (!options.restart.empty()) {
@@ -78,8 +78,9 @@ void run(const RunOptions& options) {
   if (!options.quiet) {
     fmt::print("vesicle run: {} triangles, {} P2 nodes, tau = {}{}, to t = {} (output in {})\n",
                simulation.mesh().n_triangles(), simulation.mesh().n_p2_nodes(),
-               simulation.settings().tau, run->config().get_bool("adaptive_tau") ? " (adaptive)" : "",
-               t_end, run->directory().string());
+               simulation.settings().tau,
+               run->config().get_bool("adaptive_tau") ? " (adaptive)" : "", t_end,
+               run->directory().string());
     if (run->restarted_from()) {
       fmt::print("continuing at step {}, t = {}\n", simulation.step_count(), simulation.time());
     } else {
@@ -134,7 +135,7 @@ void add_run_command(CLI::App& app) {
                   "change only the stopping, output and checkpoint keys (docs/checkpoints.md)")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--quiet,-q", options->quiet, "no progress output");
-  cmd->callback([options] { run(*options); });
+  cmd->callback([options] { run_command(*options); });
 }
 
 }  // namespace vesicle::cli

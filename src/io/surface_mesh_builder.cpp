@@ -110,11 +110,12 @@ SurfaceMeshData build_p2_surface(const std::string& source, const std::string& n
         const std::size_t row = tri[3 + j];
         if (edge_row[e] == unset) {
           const auto [it, inserted] = row_edge.try_emplace(row, e);
-          VESICLE_CHECK(inserted, names.location(t)
-                                      << ": node " << names.node(row) << " is the edge node of edge ("
-                                      << names.node(tri[j]) << ", " << names.node(tri[(j + 1) % 3])
-                                      << ") of " << names.triangle(t)
-                                      << " and of another edge; expected one edge node per edge");
+          VESICLE_CHECK(inserted,
+                        names.location(t)
+                            << ": node " << names.node(row) << " is the edge node of edge ("
+                            << names.node(tri[j]) << ", " << names.node(tri[(j + 1) % 3])
+                            << ") of " << names.triangle(t)
+                            << " and of another edge; expected one edge node per edge");
           edge_row[e] = row;
           edge_first[e] = t;
           data.nodes.row(n_vertices + e) = nodes[row].transpose();

@@ -32,8 +32,9 @@ Mesh make_mesh(const py::array& vertices, const py::array& triangles) {
   VESICLE_CHECK(triangles.ndim() == 2 && (triangles.shape(1) == 3 || triangles.shape(1) == 6),
                 kSource << ": triangles must be an m x 3 or m x 6 array, got shape "
                         << py::str(triangles.attr("shape")).cast<std::string>());
-  const auto x = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(vertices);
-  const auto t = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(triangles);
+  constexpr int flags = py::array::c_style | py::array::forcecast;
+  const auto x = py::array_t<double, flags>::ensure(vertices);
+  const auto t = py::array_t<std::int64_t, flags>::ensure(triangles);
   const auto xv = x.unchecked<2>();
   const auto tv = t.unchecked<2>();
   const Index n_nodes = static_cast<Index>(xv.shape(0));
@@ -91,8 +92,9 @@ vertices: n x 3 floats. triangles: m x 3 vertex indices, counter-clockwise seen 
 (the P2 edge nodes are put at the edge midpoints), or m x 6 node indices of curved (P2)
 triangles: the 3 corners, then the nodes of the edges (0,1), (1,2), (2,0) (VTK's quadratic
 triangle, Gmsh's 6-node triangle); there the corners become the vertices in row order and
-rows no triangle uses are dropped. The checks are those of the mesh readers (closed, manifold, outward-oriented,
-non-degenerate); a failed one raises vesicle.Error naming the triangle or vertex.)")
+rows no triangle uses are dropped. The checks are those of the mesh readers (closed, manifold,
+outward-oriented, non-degenerate); a failed one raises vesicle.Error naming the triangle or
+vertex.)")
       .def(py::init(&make_mesh), py::arg("vertices"), py::arg("triangles"))
       .def_property_readonly(
           "nodes", [](const Mesh& s) { return read_only_points(s.data.nodes); },

@@ -123,16 +123,17 @@ const RunResult& RunLoop::finish(StopReason reason) {
   return result_;
 }
 
+const RunResult& RunLoop::run() {
+  std::optional<StopReason> reason;
+  while (!(reason = stop_before_step()) && !(reason = step())) {
+  }
+  return finish(*reason);
+}
+
 RunResult run_simulation(Simulation& simulation, SimulationOutput& output,
                          const StopCriteria& criteria, TimeStepController& controller,
                          const RunHooks& hooks) {
-  RunLoop loop(simulation, &output, criteria, controller, hooks);
-  while (true) {
-    if (const std::optional<StopReason> reason = loop.stop_before_step()) {
-      return loop.finish(*reason);
-    }
-    if (const std::optional<StopReason> reason = loop.step()) return loop.finish(*reason);
-  }
+  return RunLoop(simulation, &output, criteria, controller, hooks).run();
 }
 
 }  // namespace vesicle

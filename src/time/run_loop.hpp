@@ -48,8 +48,8 @@ struct RunHooks {
   CheckpointWriter* checkpoints = nullptr;
 };
 
-/// The run loop one step at a time, for a driver that acts between steps (the Python module):
-/// run_simulation is `while (!stop_before_step() && !step()) {}` then finish().
+/// The run loop, whole (run()) or one step at a time for a driver that acts between steps
+/// (the Python module).
 ///
 /// Each accepted step is recorded in the output (if any) and, every checkpoint interval, in a
 /// checkpoint after which the solvers are refreshed. The steps have the controller's tau, the
@@ -71,6 +71,8 @@ class RunLoop {
   /// Ends the run with `reason`: the final snapshot if missing and a checkpoint of the current
   /// step if none was written at it. Returns result() with the reason and the wall time.
   const RunResult& finish(StopReason reason);
+  /// Steps until a stopping rule holds (stop_before_step, then step), then finish().
+  const RunResult& run();
 
   /// What the loop counted so far (retries, rejections, the failure message, T).
   const RunResult& result() const { return result_; }

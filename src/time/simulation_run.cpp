@@ -236,10 +236,7 @@ const RunResult& SimulationRun::run(const RunHooks& hooks) {
   own.interrupt = hooks.interrupt;
   own.on_step = hooks.on_step;
   own.on_notice = hooks.on_notice;
-  std::optional<StopReason> reason;
-  while (!(reason = loop_->stop_before_step()) && !(reason = loop_->step())) {
-  }
-  const RunResult& result = loop_->finish(*reason);
+  const RunResult& result = loop_->run();
   stopped_ = true;
   own.interrupt = nullptr;
   own.on_step = nullptr;
