@@ -84,3 +84,15 @@ def test_six_node_triangles_that_disagree_on_an_edge_node_are_rejected():
     corner_as_edge[0, 3] = triangles[1, 0]
     with pytest.raises(vesicle.Error, match=r"vesicle\.Mesh: node \d+ is .* of triangle \d+ but"):
         vesicle.Mesh(nodes, corner_as_edge)
+
+
+def test_a_run_on_arrays_restarts_with_its_mesh(tmp_path):
+    vertices, triangles = icosphere_arrays()
+    mesh = vesicle.Mesh(vertices, triangles)
+    keys = dict(pre_relax_steps=5, max_steps=2, checkpoint_interval=1)
+    vesicle.Simulation(mesh=mesh, output=str(tmp_path / "run"), **keys).run()
+    sim = vesicle.Simulation.restart(str(tmp_path / "run"), mesh=mesh, max_steps=3)
+    assert sim.step_count == 2 and sim.run() == "max_steps" and sim.step_count == 3
+    # Without it, the surface keys (an icosphere of level 4) make another mesh.
+    with pytest.raises(vesicle.Error, match=r"was written on another mesh"):
+        vesicle.Simulation.restart(str(tmp_path / "run"), max_steps=4)
