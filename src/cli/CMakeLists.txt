@@ -13,6 +13,11 @@ add_executable(vesicle
   critical_times_command.cpp
 )
 target_link_libraries(vesicle PRIVATE vesicle_analysis vesicle_time vesicle_models vesicle_io CLI11::CLI11 nlohmann_json::nlohmann_json)
-# plot, render and critical-times run the Python scripts of the source tree (tools/python).
-target_compile_definitions(vesicle PRIVATE VESICLE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/tools/python")
+# plot, render and critical-times run the Python scripts of tools/python: installed beside the
+# program (PREFIX/share/vesicle/python), else those of the source tree.
+set(installed_python_dir ${CMAKE_INSTALL_DATADIR}/vesicle/python)
+target_compile_definitions(vesicle PRIVATE VESICLE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/tools/python"
+                           VESICLE_INSTALLED_PYTHON_DIR="${installed_python_dir}")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/python/ DESTINATION ${installed_python_dir}
+        FILES_MATCHING PATTERN "*.py")
 install(TARGETS vesicle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -73,7 +73,18 @@ std::string describe_exit_status(int status) {
   return "stopped with wait status " + std::to_string(status);
 }
 
-std::string python_script_dir() { return VESICLE_PYTHON_DIR; }
+std::string python_script_dir() {
+  // An installed program (cmake --install) has the scripts beside it; a built one uses the
+  // source tree's.
+  std::error_code ec;
+  const std::filesystem::path installed =
+      std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().parent_path() /
+      VESICLE_INSTALLED_PYTHON_DIR;
+  if (!ec && std::filesystem::exists(installed / "plot_diagnostics.py", ec)) {
+    return installed.string();
+  }
+  return VESICLE_PYTHON_DIR;
+}
 
 void run_python_script(const std::string& script, const std::vector<std::string>& arguments) {
   const std::string python = "/usr/bin/python3";

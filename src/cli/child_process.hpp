@@ -19,8 +19,8 @@ pid_t spawn_process(const std::vector<std::string>& argv, int stdout_fd, int std
 /// "exit status 3", "killed by signal 9 (Killed)": a waitpid status in words.
 std::string describe_exit_status(int status);
 
-/// The folder of the Python scripts (tools/python of the source tree this program was built
-/// from).
+/// The folder of the Python scripts: PREFIX/share/vesicle/python of an installed program
+/// (cmake --install), else tools/python of the source tree this program was built from.
 std::string python_script_dir();
 
 /// Runs `/usr/bin/python3 <python_script_dir()>/<script> <arguments>` (Debian's Python, where

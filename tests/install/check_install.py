@@ -3,8 +3,9 @@
 
 Usage: check_install.py CMAKE BUILD_DIR SOURCE_DIR PYTHON_INSTALL_DIR
 
-`cmake --install BUILD_DIR --prefix TMP` must give TMP/bin/vesicle, the module in
-TMP/PYTHON_INSTALL_DIR and the documentation in TMP/share/doc/vesicle; the installed program
+`cmake --install BUILD_DIR --prefix TMP` must give TMP/bin/vesicle with its plotting scripts in
+TMP/share/vesicle/python, the module in TMP/PYTHON_INSTALL_DIR and the documentation in
+TMP/share/doc/vesicle; the installed program
 and module must run (a tiny simulation each) from there, away from the build tree, and report
 one version, the one of CITATION.cff and of CHANGELOG.md's newest entry.
 """
@@ -35,6 +36,11 @@ def main():
                         "--set", "max_steps=2", "--set", "pre_relax_steps=5"], check=True,
                        cwd=prefix)
         assert json.load(open(os.path.join(run, "summary.json")))["version"] == version
+        # plot runs the scripts installed beside the program.
+        assert os.path.isfile(os.path.join(prefix, "share", "vesicle", "python",
+                                           "plot_diagnostics.py"))
+        subprocess.run([program, "plot", run], check=True, cwd=prefix, stdout=subprocess.DEVNULL)
+        assert os.path.isfile(os.path.join(run, "energies.png"))
 
         env = dict(os.environ, PYTHONPATH=os.path.join(prefix, python_dir))
         script = ("import vesicle; s = vesicle.Simulation(level=1, max_steps=2, "
