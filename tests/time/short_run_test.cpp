@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "models/rigid_motion.hpp"
@@ -33,6 +34,38 @@ TEST(ShortRun, TotalEnergyDoesNotIncrease) {
   }
   std::printf("level 2, 20 steps of 0.01: E_total %.8f -> %.8f (E_K %.3e, E_GL %.6f, E_H %.6f)\n",
               d[0].E_total, d.back().E_total, d.back().E_K, d.back().E_GL, d.back().E_H);
+}
+
+// The energy split of diagnostics.csv: the stage rates add up to (E^n - E^{n-1})/tau, each
+// stage does something on a moving surface with a phase field, and on a fixed surface the
+// curvature, normal motion and redistribution stages are exactly zero.
+TEST(ShortRun, EnergySplitAddsUpAndVanishesWhereNothingMoves) {
+  const auto total_rate = [](const StepDiagnostics& s) {
+    return s.E_rate_ch + s.E_rate_kinetic + s.E_rate_curvature + s.E_rate_normal +
+           s.E_rate_redistribution;
+  };
+  const std::vector<StepDiagnostics> d = run_steps(shifted_ellipsoid(2), coarse_settings(0.01), 5);
+  for (std::size_t n = 1; n < d.size(); ++n) {
+    const Real rate = (d[n].E_total - d[n - 1].E_total) / d[n].tau;
+    const Real scale = std::max({std::abs(d[n].E_rate_ch), std::abs(d[n].E_rate_kinetic),
+                                 std::abs(d[n].E_rate_curvature), std::abs(d[n].E_rate_normal),
+                                 std::abs(d[n].E_rate_redistribution)});
+    EXPECT_LT(std::abs(total_rate(d[n]) - rate), 1e-10 * scale) << "step " << n;
+    EXPECT_GT(std::min({std::abs(d[n].E_rate_ch), std::abs(d[n].E_rate_kinetic),
+                        std::abs(d[n].E_rate_curvature), std::abs(d[n].E_rate_normal),
+                        std::abs(d[n].E_rate_redistribution)}),
+              0.0)
+        << "step " << n;
+    EXPECT_GT(d[n].max_redistribution, 0.0);
+  }
+  SimulationSettings fixed = coarse_settings(0.01);
+  fixed.model.model = ReducedModel::stationary_two_phase;
+  for (const StepDiagnostics& s : run_steps(shifted_ellipsoid(2), fixed, 3)) {
+    EXPECT_EQ(s.E_rate_curvature, 0.0);
+    EXPECT_EQ(s.E_rate_normal, 0.0);
+    EXPECT_EQ(s.E_rate_redistribution, 0.0);
+    EXPECT_EQ(s.max_redistribution, 0.0);
+  }
 }
 
 // Minimum angle of the vertex triangulation over 20 steps of tau = 0.01 (t = 0.2), level 2, on
