@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas0-serial libmumps-seq-dev libmetis-dev zlib1g-dev
   python3 python3-numpy python3-matplotlib python3-vtk9
+  slurm-wlm munge
 )
 # libFuzzer ships in libclang-rt-14-dev; clang needs libomp for find_package(OpenMP).
 if [[ $preset == fuzz ]]; then packages+=(clang libclang-rt-14-dev libomp-14-dev); fi

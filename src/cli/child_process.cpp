@@ -1,11 +1,14 @@
 #include "cli/child_process.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
+#include <sstream>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -62,6 +65,80 @@ pid_t spawn_process(const std::vector<std::string>& argv, int stdout_fd, int std
   posix_spawn_file_actions_destroy(&actions);
   VESICLE_CHECK(error == 0, "cannot start '" << argv[0] << "': " << std::strerror(error));
   return pid;
+}
+
+void exec_process(const std::vector<std::string>& argv, int output_fd) {
+  VESICLE_ASSERT(!argv.empty());
+  const int saved_out = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0);
+  const int saved_err = fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 0);
+  std::vector<std::string> arguments = argv;
+  int error = 0;
+  if (dup2(output_fd, STDOUT_FILENO) < 0 || dup2(output_fd, STDERR_FILENO) < 0) {
+    error = errno;
+  } else {
+    execv(argv[0].c_str(), c_strings(arguments).data());
+    error = errno;
+  }
+  dup2(saved_out, STDOUT_FILENO);
+  dup2(saved_err, STDERR_FILENO);
+  VESICLE_THROW("cannot start '" << argv[0] << "': " << std::strerror(error));
+}
+
+std::string find_in_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream folders(path ? path : "");
+  for (std::string folder; std::getline(folders, folder, ':');) {
+    const std::string candidate = (folder.empty() ? std::string(".") : folder) + "/" + program;
+    if (std::filesystem::is_regular_file(candidate) && access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+  }
+  return {};
+}
+
+CapturedOutput run_captured(const std::vector<std::string>& argv) {
+  int out_pipe[2], err_pipe[2];
+  VESICLE_CHECK(pipe2(out_pipe, O_CLOEXEC) == 0, "cannot create a pipe: " << std::strerror(errno));
+  if (pipe2(err_pipe, O_CLOEXEC) != 0) {
+    const int error = errno;
+    close(out_pipe[0]);
+    close(out_pipe[1]);
+    VESICLE_THROW("cannot create a pipe: " << std::strerror(error));
+  }
+  pid_t pid = 0;
+  try {
+    pid = spawn_process(argv, out_pipe[1], err_pipe[1]);
+  } catch (...) {
+    for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) close(fd);
+    throw;
+  }
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  CapturedOutput result;
+  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
+  std::string* texts[2] = {&result.out, &result.err};
+  char buffer[4096];
+  for (int open_pipes = 2; open_pipes > 0;) {
+    if (poll(fds, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || fds[i].revents == 0) continue;
+      const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
+      if (n > 0) {
+        texts[i]->append(buffer, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open_pipes;
+      }
+    }
+  }
+  for (const pollfd& fd : fds) {
+    if (fd.fd >= 0) close(fd.fd);
+  }
+  result.status = wait_for(pid);
+  return result;
 }
 
 std::string describe_exit_status(int status) {

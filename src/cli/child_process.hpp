@@ -1,6 +1,6 @@
 #pragma once
-// Child processes of the vesicle program: the runs of `vesicle sweep` and the Python scripts
-// behind `vesicle plot` and `vesicle render`.
+// Child processes of the vesicle program: the runs of `vesicle sweep`, `sbatch`, and the Python
+// scripts behind `vesicle plot` and `vesicle render`.
 #include <sys/types.h>
 
 #include <map>
@@ -15,6 +15,23 @@ namespace vesicle::cli {
 /// environment. Throws vesicle::Error "cannot start '<program>': <reason>".
 pid_t spawn_process(const std::vector<std::string>& argv, int stdout_fd, int stderr_fd,
                     const std::map<std::string, std::string>& environment = {});
+
+/// Replaces this process by `argv[0]` (a path) with arguments `argv`, its standard output and
+/// error going to descriptor `output_fd`. Returns only by throwing vesicle::Error "cannot start
+/// '<program>': <reason>" (with our standard output and error restored).
+[[noreturn]] void exec_process(const std::vector<std::string>& argv, int output_fd);
+
+/// The path of `program` in the folders of PATH (the first executable file), or "" if none.
+std::string find_in_path(const std::string& program);
+
+/// What a finished child printed.
+struct CapturedOutput {
+  int status = 0;  ///< waitpid status
+  std::string out, err;
+};
+
+/// Runs `argv` (argv[0] a path), collects its standard output and error, and waits for it.
+CapturedOutput run_captured(const std::vector<std::string>& argv);
 
 /// "exit status 3", "killed by signal 9 (Killed)": a waitpid status in words.
 std::string describe_exit_status(int status);

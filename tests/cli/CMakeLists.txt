@@ -533,6 +533,86 @@ vesicle_cli_test(cli_sweep_bad_grid_file
   ARGS sweep --grid-file ${CMAKE_CURRENT_SOURCE_DIR}/sweep_grid_not_array.toml
   EXIT 1 ONE_LINE_STDERR
   STDERR "sweep_grid_not_array\\.toml:2: key 'Re' must be a non-empty array of values")
+
+# ---- vesicle sweep --scheduler slurm (docs/slurm.md); the Slurm test itself is label slurm ----
+vesicle_add_test(slurm_script_test LABEL quick SOURCES slurm_script_test.cpp
+                 LIBS vesicle_slurm_script)
+# --dry-run writes the run list and the array script (2 runs, tasks 0-1) and prints it.
+add_test(NAME cli_sweep_slurm_clean COMMAND ${CMAKE_COMMAND} -E rm -rf tools_sweep_slurm
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_sweep_slurm_clean PROPERTIES LABELS quick
+                     FIXTURES_SETUP cli_sweep_slurm_clean)
+set(slurm_sweep_args ${tools_example} --grid Re=3,1 --set level=1 --set pre_relax_steps=0
+    --set max_steps=1 --set output_interval=0 --output tools_sweep_slurm)
+vesicle_cli_test(cli_sweep_slurm_dry_run
+  STDOUT "^#!/bin/bash\n" "\n#SBATCH --array=0-1%1\n" "\n#SBATCH --partition=short\n"
+         "\n#SBATCH --time=30\n" "\n#SBATCH --account=membranes\n"
+         "\n#SBATCH --output=[^\n]*/tools_sweep_slurm/slurm/%A_%a\\.out\n"
+         "\nexec '[^\n]*/vesicle' sweep --task '[^\n]*/tools_sweep_slurm' --task-index \"\\$SLURM_ARRAY_TASK_ID\"\n"
+         "wrote [^\n]*/tools_sweep_slurm/sweep\\.sbatch for 2 of 2 runs \\(0 already finished\\); submit it with: sbatch "
+  ARGS sweep ${slurm_sweep_args} --scheduler slurm --dry-run --partition short --time 30
+       --max-running 1 --sbatch-option=--account=membranes
+  FIXTURES_REQUIRED cli_sweep_slurm_clean FIXTURES_SETUP cli_sweep_slurm_dry_run)
+add_test(NAME cli_sweep_slurm_script_syntax COMMAND bash -n tools_sweep_slurm/sweep.sbatch
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_sweep_slurm_script_syntax PROPERTIES LABELS quick
+                     FIXTURES_REQUIRED cli_sweep_slurm_dry_run)
+# The array task, run by hand as Slurm would: task 0 starts its run, then finds it finished;
+# --collect sees one stopped run and one not run.
+vesicle_cli_test(cli_sweep_task_runs
+  STDOUT "^vesicle sweep task 0: run Re=3: starts \\(output in [^\n]*tools_sweep_slurm/Re=3/run\\.log\\)\n$"
+  ARGS sweep --task tools_sweep_slurm --task-index 0
+  FIXTURES_REQUIRED cli_sweep_slurm_dry_run FIXTURES_SETUP cli_sweep_task_runs)
+vesicle_cli_test(cli_sweep_task_skips_finished
+  STDOUT "^vesicle sweep task 0: run Re=3: finished, nothing to do\n$"
+  ARGS sweep --task tools_sweep_slurm --task-index 0
+  FIXTURES_REQUIRED cli_sweep_task_runs FIXTURES_SETUP cli_sweep_task_skips_finished)
+vesicle_cli_test(cli_sweep_collect
+  STDOUT "2 runs in tools_sweep_slurm: 1 stopped, 0 unfinished, 1 not run, 0 failed"
+         "tables in tools_sweep_slurm/sweep\\.csv"
+  ARGS sweep --collect tools_sweep_slurm
+  FIXTURES_REQUIRED cli_sweep_task_skips_finished FIXTURES_SETUP cli_sweep_collect)
+vesicle_cli_python_check(cli_sweep_collect_table cli_sweep_collect
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_table.py tools_sweep_slurm --keys Re --rows 2
+  --expect Re=3,stop_reason=max_steps,steps=1 --expect Re=1,stop_reason=not_run,steps=)
+# Bad options: one line each (docs/errors.md, "Sweeps").
+function(vesicle_sweep_bad_option name message)
+  vesicle_cli_test(cli_sweep_bad_${name} EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: ${message}"
+                   ARGS sweep ${ARGN})
+endfunction()
+vesicle_sweep_bad_option(scheduler "--scheduler 'pbs': expected local or slurm\n$"
+  ${slurm_sweep_args} --scheduler pbs)
+vesicle_sweep_bad_option(slurm_option_locally "--partition is an option of --scheduler slurm\n$"
+  ${slurm_sweep_args} --partition short)
+vesicle_sweep_bad_option(jobs_on_slurm "--jobs runs that many runs at a time on this machine; with --scheduler slurm"
+  ${slurm_sweep_args} --scheduler slurm --jobs 2)
+vesicle_sweep_bad_option(time "--time '4h': expected minutes, minutes:seconds, hours:minutes:seconds"
+  ${slurm_sweep_args} --scheduler slurm --dry-run --time 4h)
+vesicle_sweep_bad_option(written_sbatch_option "--sbatch-option=--array=0-3: vesicle sweep writes #SBATCH --array itself"
+  ${slurm_sweep_args} --scheduler slurm --dry-run --sbatch-option=--array=0-3)
+vesicle_sweep_bad_option(vesicle_path "--vesicle 'no_such_vesicle': not an executable file"
+  ${slurm_sweep_args} --scheduler slurm --dry-run --vesicle no_such_vesicle)
+vesicle_sweep_bad_option(prologue "--prologue 'no_such_prologue\\.sh': cannot read it: No such file or directory\n$"
+  ${slurm_sweep_args} --scheduler slurm --dry-run --prologue no_such_prologue.sh)
+vesicle_sweep_bad_option(collect_with_grid "--collect reads the sweep from DIR/sweep\\.json: --grid cannot be given with it\n$"
+  --collect tools_sweep_slurm --grid Re=1,2)
+vesicle_sweep_bad_option(collect_not_a_sweep "cannot read the run list 'no_such_sweep/sweep\\.json': No such file or directory \\(is 'no_such_sweep' a folder written by vesicle sweep\\?\\)\n$"
+  --collect no_such_sweep)
+vesicle_sweep_bad_option(task_without_index "--task DIR and --task-index N go together"
+  --task tools_sweep_slurm)
+vesicle_sweep_bad_option(task_index "--task-index 2: the sweep in 'tools_sweep_slurm' has 2 runs \\(indices 0 to 1\\)\n$"
+  --task tools_sweep_slurm --task-index 2)
+set_tests_properties(cli_sweep_bad_task_index PROPERTIES FIXTURES_REQUIRED cli_sweep_slurm_dry_run)
+
+# The whole round trip on a real single-node Slurm (munged, slurmctld, slurmd started and
+# stopped by the test; root): submit, resubmit to continue from checkpoints, collect, and
+# compare with the same sweep run by --jobs. `ctest --preset slurm`.
+add_test(NAME slurm_sweep
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.py
+                 $<TARGET_FILE:vesicle> ${tools_example}
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL ON)
+
 foreach(command sweep plot render)
   vesicle_cli_test(cli_${command}_help ARGS ${command} --help STDOUT "Usage: .* ${command} ")
 endforeach()
