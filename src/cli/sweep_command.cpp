@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "cli/child_process.hpp"
@@ -116,14 +118,26 @@ void create_folder(const fs::path& dir, const char* what) {
   VESICLE_CHECK(!ec, "cannot create " << what << " '" << dir.string() << "': " << ec.message());
 }
 
-/// Opens `dir`/run.log for appending (creating `dir`).
-int open_run_log(const fs::path& dir) {
+/// Opens `dir`/run.log for appending (creating `dir`) and locks it (flock). The run's process
+/// gets the log as its standard output and error, so the lock lasts as long as the run: a
+/// second sweep or array task that reaches the run meanwhile finds it locked. -1: locked by
+/// another process.
+int open_locked_run_log(const fs::path& dir) {
   create_folder(dir, "run folder");
   const fs::path log = dir / "run.log";
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   VESICLE_CHECK(fd >= 0, "cannot create '" << log.string() << "': " << std::strerror(errno));
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    close(fd);
+    VESICLE_CHECK(error == EWOULDBLOCK,
+                  "cannot lock '" << log.string() << "': " << std::strerror(error));
+    return -1;
+  }
   return fd;
 }
+
+constexpr const char* locked_note = "another process is running it (its run.log is locked)";
 
 std::string own_executable() { return fs::read_symlink("/proc/self/exe").string(); }
 
@@ -191,10 +205,18 @@ void sweep_locally(const SweepOptions& options) {
       while (!interrupted.load() && running.size() < static_cast<std::size_t>(options.jobs) &&
              next < pending.size()) {
         const std::size_t i = pending[next++];
-        const int log_fd = open_run_log(plan.runs()[i].dir);
+        const int log_fd = open_locked_run_log(plan.runs()[i].dir);
+        // Decided again under the lock: another process may have run it meanwhile.
+        const RunStart start =
+            log_fd < 0 ? RunStart::finished : plan.next_start(i, checked.configs[i]);
+        if (start == RunStart::finished) {
+          if (log_fd >= 0) close(log_fd);
+          fmt::print("[{}/{}] {}: skipped: {}\n", ++done, pending.size(), plan.runs()[i].name,
+                     log_fd < 0 ? locked_note : "finished meanwhile");
+          continue;
+        }
         pid_t pid = 0;
         try {
-          const RunStart start = plan.next_start(i, checked.configs[i]);
           pid = spawn_process(plan.run_arguments(i, self, start), log_fd, log_fd, environment);
         } catch (...) {
           close(log_fd);
@@ -246,6 +268,10 @@ void sweep_on_slurm(const SweepOptions& options) {
   check_slurm_options(slurm);
   slurm.program = fs::absolute(slurm.program).lexically_normal().string();
   const std::string prologue = read_prologue(slurm.prologue_file);
+  const std::string sbatch = options.dry_run ? std::string() : find_in_path("sbatch");
+  VESICLE_CHECK(options.dry_run || !sbatch.empty(),
+                "sbatch not found in PATH: run vesicle sweep --scheduler slurm where Slurm's "
+                "commands are installed, or give --dry-run and submit DIR/sweep.sbatch yourself");
   fs::path output = fs::absolute(options.output).lexically_normal();
   if (!output.has_filename()) output = output.parent_path();  // "DIR/" -> "DIR"
   const CheckedPlan checked = check_plan(options, output);
@@ -270,18 +296,18 @@ void sweep_on_slurm(const SweepOptions& options) {
                runs, script_path.string());
     return;
   }
-  const std::string sbatch = find_in_path("sbatch");
-  VESICLE_CHECK(!sbatch.empty(), "sbatch not found in PATH: run vesicle sweep --scheduler slurm "
-                                 "where Slurm's commands are installed, or give --dry-run and "
-                                 "submit " << script_path.string() << " yourself");
   const CapturedOutput submitted = run_captured({sbatch, "--parsable", script_path.string()});
-  std::string err = submitted.err;
-  while (!err.empty() && err.back() == '\n') err.pop_back();
+  // sbatch's reasons (usually "sbatch: error: ..." lines), joined into the one line.
+  std::string reasons;
+  std::stringstream lines(submitted.err);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) continue;
+    if (!reasons.empty()) reasons += "; ";
+    reasons += line;
+  }
   const bool ok = WIFEXITED(submitted.status) && WEXITSTATUS(submitted.status) == 0;
   VESICLE_CHECK(ok, "sbatch " << script_path.string() << " failed ("
-                              << describe_exit_status(submitted.status) << "): "
-                              << err.substr(err.rfind('\n') == std::string::npos
-                                                ? 0 : err.rfind('\n') + 1));
+                              << describe_exit_status(submitted.status) << "): " << reasons);
   std::cerr << submitted.err;
   const std::string job = submitted.out.substr(0, submitted.out.find_first_of(";\n"));
   fmt::print("vesicle sweep: submitted {} as Slurm array job {} ({}); when it has run: vesicle "
@@ -299,15 +325,19 @@ void run_task(const SweepOptions& options) {
                                 << "' has " << n << " runs (indices 0 to " << n - 1 << ")");
   const auto i = static_cast<std::size_t>(options.task_index);
   const SweepRun& run = plan.runs()[i];
-  const RunStart start = plan.next_start(i, plan.config(i));
+  const int log_fd = open_locked_run_log(run.dir);
+  const RunStart start = log_fd < 0 ? RunStart::finished : plan.next_start(i, plan.config(i));
+  const std::string log = (run.dir / "run.log").string();
   fmt::print("vesicle sweep task {}: run {}: {}\n", i, run.name,
-             start == RunStart::finished ? "finished, nothing to do"
-             : start == RunStart::restart
-                 ? "continues from its checkpoint (output in " + (run.dir / "run.log").string() + ")"
-                 : "starts (output in " + (run.dir / "run.log").string() + ")");
+             log_fd < 0                        ? std::string(locked_note) + "; nothing to do"
+             : start == RunStart::finished     ? std::string("finished, nothing to do")
+             : start == RunStart::restart ? "continues from its checkpoint (output in " + log + ")"
+                                          : "starts (output in " + log + ")");
   std::fflush(stdout);
-  if (start == RunStart::finished) return;
-  const int log_fd = open_run_log(run.dir);
+  if (start == RunStart::finished) {
+    if (log_fd >= 0) close(log_fd);
+    return;
+  }
   exec_process(plan.run_arguments(i, own_executable(), start), log_fd);
 }
 

@@ -538,7 +538,8 @@ vesicle_cli_test(cli_sweep_bad_grid_file
 vesicle_add_test(slurm_script_test LABEL quick SOURCES slurm_script_test.cpp
                  LIBS vesicle_slurm_script)
 # --dry-run writes the run list and the array script (2 runs, tasks 0-1) and prints it.
-add_test(NAME cli_sweep_slurm_clean COMMAND ${CMAKE_COMMAND} -E rm -rf tools_sweep_slurm
+add_test(NAME cli_sweep_slurm_clean
+         COMMAND ${CMAKE_COMMAND} -E rm -rf tools_sweep_slurm tools_sweep_no_sbatch
          WORKING_DIRECTORY ${cli_work_dir})
 set_tests_properties(cli_sweep_slurm_clean PROPERTIES LABELS quick
                      FIXTURES_SETUP cli_sweep_slurm_clean)
@@ -575,6 +576,12 @@ vesicle_cli_test(cli_sweep_collect
 vesicle_cli_python_check(cli_sweep_collect_table cli_sweep_collect
   ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_table.py tools_sweep_slurm --keys Re --rows 2
   --expect Re=3,stop_reason=max_steps,steps=1 --expect Re=1,stop_reason=not_run,steps=)
+set_tests_properties(cli_sweep_collect_table PROPERTIES FIXTURES_SETUP cli_sweep_collect_table)
+# A run being run by another process (its run.log locked) is left alone by a task and by the
+# local sweep.
+vesicle_cli_python_check(cli_sweep_locked_run cli_sweep_collect_table
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_run_lock.py $<TARGET_FILE:vesicle> tools_sweep_slurm 1 Re=1
+  -- ${slurm_sweep_args})
 # Bad options: one line each (docs/errors.md, "Sweeps").
 function(vesicle_sweep_bad_option name message)
   vesicle_cli_test(cli_sweep_bad_${name} EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: ${message}"
@@ -603,6 +610,22 @@ vesicle_sweep_bad_option(task_without_index "--task DIR and --task-index N go to
 vesicle_sweep_bad_option(task_index "--task-index 2: the sweep in 'tools_sweep_slurm' has 2 runs \\(indices 0 to 1\\)\n$"
   --task tools_sweep_slurm --task-index 2)
 set_tests_properties(cli_sweep_bad_task_index PROPERTIES FIXTURES_REQUIRED cli_sweep_slurm_dry_run)
+# Without Slurm's commands in PATH (nothing is written).
+add_test(NAME cli_sweep_bad_no_sbatch
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent
+                 ${CMAKE_COMMAND} -DEXIT=1 -DONE_LINE_STDERR=ON -DN_STDOUT=0 -DN_STDERR=1
+                 "-DSTDERR_0=^vesicle: error: sbatch not found in PATH: run vesicle sweep --scheduler slurm where"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake
+                 -- $<TARGET_FILE:vesicle> sweep ${tools_example} --grid Re=3,1
+                 --scheduler slurm --output tools_sweep_no_sbatch
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_sweep_bad_no_sbatch PROPERTIES LABELS quick
+                     FIXTURES_REQUIRED cli_sweep_slurm_clean FIXTURES_SETUP cli_sweep_no_sbatch)
+add_test(NAME cli_sweep_bad_no_sbatch_wrote_nothing
+         COMMAND /usr/bin/python3 -c "import os, sys\nsys.exit('tools_sweep_no_sbatch was created' if os.path.exists('tools_sweep_no_sbatch') else 0)"
+         WORKING_DIRECTORY ${cli_work_dir})
+set_tests_properties(cli_sweep_bad_no_sbatch_wrote_nothing PROPERTIES LABELS quick
+                     FIXTURES_REQUIRED cli_sweep_no_sbatch)
 
 # The whole round trip on a real single-node Slurm (munged, slurmctld, slurmd started and
 # stopped by the test; root): submit, resubmit to continue from checkpoints, collect, and

@@ -2,6 +2,7 @@
 (one node, this machine; configuration, key, state and logs in a temporary folder, free ports),
 then
 
+0. submits the sweep to a partition that does not exist: one-line error with sbatch's reason;
 1. submits a 3-run sweep stopped at max_steps = 2 and waits for the array job;
 2. submits it again with max_steps = 4: every task continues its run from its checkpoint;
 3. submits it a third time (nothing to submit: every run has finished) and runs the written
@@ -219,6 +220,16 @@ def main():
         cluster.start()
         env = cluster.env
         print(f"cluster up in {time.monotonic() - started:.1f} s", flush=True)
+
+        refused = run([vesicle, "sweep", config, *GRID, "--scheduler", "slurm", "--partition",
+                       "no-such-partition", "--output", SLURM_DIR], env, check=False)
+        expected = (f"vesicle: error: sbatch {os.path.abspath(SLURM_DIR)}/sweep.sbatch failed "
+                    "(exit status 1): sbatch: error: invalid partition specified: "
+                    "no-such-partition")
+        if (refused.returncode != 1 or not refused.stderr.startswith(expected)
+                or refused.stderr.count("\n") != 1):
+            fail(f"a refused submission: exit status {refused.returncode}, stderr "
+                 f"{refused.stderr!r}, expected 1 and one line starting {expected!r}")
 
         job = submit(vesicle, config, env, 2, "submitted 3 of 3 runs (0 already finished)")
         wait_for_job(job, env)
