@@ -121,18 +121,20 @@ void create_folder(const fs::path& dir, const char* what) {
 /// Opens `dir`/run.log for appending (creating `dir`) and locks it (flock). The run's process
 /// gets the log as its standard output and error, so the lock lasts as long as the run: a
 /// second sweep or array task that reaches the run meanwhile finds it locked. -1: locked by
-/// another process.
+/// another process. Where the file system has no locks, a note on stderr and no lock.
 int open_locked_run_log(const fs::path& dir) {
   create_folder(dir, "run folder");
   const fs::path log = dir / "run.log";
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   VESICLE_CHECK(fd >= 0, "cannot create '" << log.string() << "': " << std::strerror(errno));
   if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    close(fd);
-    VESICLE_CHECK(error == EWOULDBLOCK,
-                  "cannot lock '" << log.string() << "': " << std::strerror(error));
-    return -1;
+    if (errno == EWOULDBLOCK) {
+      close(fd);
+      return -1;
+    }
+    // A file system without locks (some cluster mounts): the run goes ahead unguarded.
+    fmt::print(stderr, "vesicle: note: cannot lock '{}' ({}): the run is not guarded against a "
+               "second process\n", log.string(), std::strerror(errno));
   }
   return fd;
 }

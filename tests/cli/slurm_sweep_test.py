@@ -8,22 +8,27 @@ then
 3. submits it a third time (nothing to submit: every run has finished) and runs the written
    sweep.sbatch once more by hand (every task finds its run finished);
 4. collects the tables (`vesicle sweep --collect`);
-5. runs the same sweep with max_steps = 4 locally (`--jobs 2`, one OpenMP thread per run, as
-   the Slurm tasks with --cpus-per-task 1) and compares: sweep.csv of both has the same rows
-   and every column but wall_s equal as text (stop_reason, T, t, steps, E_K, E_GL, E_H,
-   E_total, message at full precision); every Slurm run's summary.json says it restarted at
-   step 2;
+5. submits a one-run sweep without a step limit, sends SIGTERM to its task's batch shell once
+   the run has 3 steps (scancel --batch, the signal sbatch --signal=B:TERM@... sends before a
+   time limit): the run stops as interrupted (task FAILED, exit code 130); submitted again
+   with a step limit k + 2 (k: the steps it made), it continues from its checkpoint;
+6. runs both sweeps locally to the same step limits (one OpenMP thread per run, as the Slurm
+   tasks with --cpus-per-task 1; the first with `--jobs 2`) and compares: sweep.csv of each
+   pair has the same rows and every column but wall_s equal as text (stop_reason, T, t,
+   steps, E_K, E_GL, E_H, E_total, message at full precision); every Slurm run's
+   summary.json says it restarted at step 2 (k for the interrupted one);
 
-and stops the daemons (scontrol shutdown, then munged) in every case.
+and cancels any job left and stops the daemons (scontrol shutdown, then munged) in every case.
 
     slurm_sweep_test.py VESICLE CONFIG
 
-Runs in the current folder (tests/cli/work), writing slurm_sweep/ and slurm_sweep_local/.
+Runs in the current folder (tests/cli/work), writing slurm_sweep*/ there.
 Needs the Debian packages slurm-wlm and munge, and root (slurmd starts jobs as their user).
 """
 import csv
 import json
 import os
+import pwd
 import shutil
 import socket
 import subprocess
@@ -35,6 +40,8 @@ GRID = ["--grid", "Re=3,1,0.3", "--set", "level=1", "--set", "pre_relax_steps=0"
         "--set", "output_interval=0", "--set", "checkpoint_interval=1"]
 SLURM_DIR = "slurm_sweep"
 LOCAL_DIR = "slurm_sweep_local"
+INTERRUPTED_DIR = "slurm_sweep_interrupted"
+INTERRUPTED_LOCAL_DIR = "slurm_sweep_interrupted_local"
 WAIT_S = 300
 
 
@@ -80,6 +87,7 @@ class Cluster:
         self.root = root
         self.processes = []
         self.env = dict(os.environ, SLURM_CONF=os.path.join(root, "slurm.conf"))
+        self.user = pwd.getpwuid(os.geteuid()).pw_name
 
     def start(self):
         root = self.root
@@ -98,8 +106,7 @@ class Cluster:
         wait_until("munged's socket", lambda: os.path.exists(self.socket), 30)
 
         host = socket.gethostname().split(".")[0]
-        user = os.environ.get("USER") or subprocess.run(
-            ["id", "-un"], capture_output=True, text=True).stdout.strip()
+        user = self.user
         with open(self.env["SLURM_CONF"], "w") as f:
             f.write(f"""ClusterName=vesicle-test
 SlurmctldHost={host}(127.0.0.1)
@@ -145,10 +152,20 @@ PartitionName=vesicle-test Nodes=vesicle-node Default=YES MaxTime=INFINITE State
                                                       stderr=subprocess.STDOUT)))
 
     def stop(self):
-        """scontrol shutdown stops slurmctld and slurmd; then munged. Each by its pid if it
-        does not stop within 30 s."""
+        """Cancels the jobs left; scontrol shutdown stops slurmctld and slurmd; then munged.
+        Each by its pid if it does not stop within 30 s."""
         if any(name == "slurmctld" and p.poll() is None for name, p in self.processes):
-            subprocess.run([program("scontrol"), "shutdown"], env=self.env)
+            # slurmd's shutdown leaves running jobs alone: cancel them first.
+            subprocess.run([program("scancel"), f"--user={self.user}"], env=self.env)
+
+            def no_jobs():
+                return not subprocess.run([program("squeue"), "-h"], env=self.env,
+                                          capture_output=True, text=True).stdout.strip()
+
+            try:
+                wait_until("the jobs to be cancelled", no_jobs, 30)
+            finally:
+                subprocess.run([program("scontrol"), "shutdown"], env=self.env)
         for name, process in reversed(self.processes):
             if name == "munged":
                 process.terminate()
@@ -179,7 +196,7 @@ def submit(vesicle, config, env, max_steps, expect):
     return result.stdout.split("as Slurm array job ")[1].split()[0]
 
 
-def wait_for_job(job, env):
+def wait_for_job(job, env, tasks=3, state="COMPLETED", exit_code="0:0"):
     def gone():
         queued = subprocess.run([program("squeue"), "-h", "-j", job, "-o", "%i %T"], env=env,
                                 capture_output=True, text=True)
@@ -189,8 +206,41 @@ def wait_for_job(job, env):
     shown = run([program("scontrol"), "-o", "show", "job", job], env).stdout.splitlines()
     states = [field for line in shown for field in line.split() if field.startswith(
         ("JobState=", "ExitCode="))]
-    if len(shown) != 3 or states != ["JobState=COMPLETED", "ExitCode=0:0"] * 3:
-        fail(f"array job {job}: expected 3 tasks COMPLETED with exit code 0, got {states}")
+    if len(shown) != tasks or states != [f"JobState={state}", f"ExitCode={exit_code}"] * tasks:
+        fail(f"array job {job}: expected {tasks} tasks {state} with exit code {exit_code}, "
+             f"got {states}")
+
+
+def interrupt_and_continue(vesicle, config, env):
+    """A run without a step limit, stopped by SIGTERM to the task's batch shell (as
+    --signal=B:TERM@... does before a time limit): exec made the run that shell, so it writes
+    its checkpoint and stops as interrupted (exit status 130); submitted again with a step limit
+    2 steps further, it continues from that checkpoint. Returns the steps of the second part's
+    end."""
+    command = [vesicle, "sweep", config, "--grid", "Re=3", *GRID[2:], "--scheduler", "slurm",
+               "--output", INTERRUPTED_DIR]
+    job = run(command + ["--set", "max_steps=0"], env).stdout.split(
+        "as Slurm array job ")[1].split()[0]
+    diagnostics = os.path.join(INTERRUPTED_DIR, "Re=3", "diagnostics.csv")
+
+    def three_steps():
+        return os.path.exists(diagnostics) and len(open(diagnostics).readlines()) >= 5
+
+    wait_until("3 steps of the run", three_steps, WAIT_S)
+    run([program("scancel"), "--batch", "--signal=TERM", job], env)
+    wait_for_job(job, env, tasks=1, state="FAILED", exit_code="130:0")
+    with open(os.path.join(INTERRUPTED_DIR, "Re=3", "summary.json")) as f:
+        summary = json.load(f)
+    if summary["stop_reason"] != "interrupted":
+        fail(f"SIGTERM to the task: stop_reason {summary['stop_reason']}, expected interrupted")
+    steps = summary["steps"] + 2
+    job = run(command + ["--set", f"max_steps={steps}"], env).stdout.split(
+        "as Slurm array job ")[1].split()[0]
+    wait_for_job(job, env, tasks=1)
+    with open(os.path.join(INTERRUPTED_DIR, "slurm", f"{job}_0.out")) as f:
+        if ": continues from its checkpoint" not in f.read():
+            fail(f"job {job}: the interrupted run did not continue from its checkpoint")
+    return summary["steps"], steps
 
 
 def task_outputs(job):
@@ -211,7 +261,7 @@ def main():
     if os.geteuid() != 0:
         fail("needs root: slurmd starts the jobs as their user")
     started = time.monotonic()
-    for folder in (SLURM_DIR, LOCAL_DIR):
+    for folder in (SLURM_DIR, LOCAL_DIR, INTERRUPTED_DIR, INTERRUPTED_LOCAL_DIR):
         shutil.rmtree(folder, ignore_errors=True)
     root = tempfile.mkdtemp(prefix="vesicle-slurm-")
     cluster = Cluster(root)
@@ -254,6 +304,8 @@ def main():
         collected = run([vesicle, "sweep", "--collect", SLURM_DIR], env).stdout
         if "3 runs in slurm_sweep: 3 stopped, 0 unfinished, 0 not run, 0 failed" not in collected:
             fail("vesicle sweep --collect did not find 3 stopped runs")
+        interrupted_at, continued_to = interrupt_and_continue(vesicle, config, env)
+        run([vesicle, "sweep", "--collect", INTERRUPTED_DIR], env)
         print(f"Slurm part done at {time.monotonic() - started:.1f} s", flush=True)
         ok = True
     finally:
@@ -262,25 +314,39 @@ def main():
         cluster.stop()
         shutil.rmtree(root, ignore_errors=True)
 
+    local_env = dict(os.environ, OMP_NUM_THREADS="1")
     run([vesicle, "sweep", config, *GRID, "--set", "max_steps=4", "--jobs", "2", "--output",
-         LOCAL_DIR], dict(os.environ, OMP_NUM_THREADS="1"))
-    on_slurm = read_table(os.path.join(SLURM_DIR, "sweep.csv"))
-    local = read_table(os.path.join(LOCAL_DIR, "sweep.csv"))
-    if [r["run"] for r in on_slurm] != [r["run"] for r in local] or len(local) != 3:
+         LOCAL_DIR], local_env)
+    compare(SLURM_DIR, LOCAL_DIR, 3, 4, 2)
+    run([vesicle, "sweep", config, "--grid", "Re=3", *GRID[2:], "--set",
+         f"max_steps={continued_to}", "--output", INTERRUPTED_LOCAL_DIR], local_env)
+    compare(INTERRUPTED_DIR, INTERRUPTED_LOCAL_DIR, 1, continued_to, interrupted_at)
+    print(f"runs equal on Slurm and locally (all columns but wall_s); "
+          f"{time.monotonic() - started:.1f} s in all")
+
+
+def compare(slurm_dir, local_dir, runs, steps, restarted_at):
+    """sweep.csv of `slurm_dir` and `local_dir`: the same `runs` runs, each stopped at max_steps
+    after `steps` steps, every column but wall_s equal; the Slurm runs restarted at step
+    `restarted_at`."""
+    on_slurm = read_table(os.path.join(slurm_dir, "sweep.csv"))
+    local = read_table(os.path.join(local_dir, "sweep.csv"))
+    if [r["run"] for r in on_slurm] != [r["run"] for r in local] or len(local) != runs:
         fail(f"runs differ: {[r['run'] for r in on_slurm]} vs {[r['run'] for r in local]}")
     for s, l in zip(on_slurm, local):
         for column in s:
             if column != "wall_s" and s[column] != l[column]:
-                fail(f"{s['run']}: {column} = {s[column]} on Slurm, {l[column]} locally")
-        if s["stop_reason"] != "max_steps" or s["steps"] != "4":
-            fail(f"{s['run']}: stopped by {s['stop_reason']} after {s['steps']} steps, "
-                 f"expected max_steps after 4")
-        with open(os.path.join(SLURM_DIR, s["run"], "summary.json")) as f:
+                fail(f"{slurm_dir}/{s['run']}: {column} = {s[column]} on Slurm, {l[column]} "
+                     "locally")
+        if s["stop_reason"] != "max_steps" or s["steps"] != str(steps):
+            fail(f"{slurm_dir}/{s['run']}: stopped by {s['stop_reason']} after {s['steps']} "
+                 f"steps, expected max_steps after {steps}")
+        with open(os.path.join(slurm_dir, s["run"], "summary.json")) as f:
             restarted = json.load(f).get("restarted_at_step")
-        if restarted != 2:
-            fail(f"{s['run']}: summary.json restarted_at_step = {restarted}, expected 2")
-    print(f"3 runs equal on Slurm and locally (all columns but wall_s); "
-          f"{time.monotonic() - started:.1f} s in all")
+        if restarted != restarted_at:
+            fail(f"{slurm_dir}/{s['run']}: summary.json restarted_at_step = {restarted}, "
+                 f"expected {restarted_at}")
+    print(f"{slurm_dir}: {runs} runs equal to {local_dir}")
 
 
 if __name__ == "__main__":
