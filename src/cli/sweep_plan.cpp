@@ -22,6 +22,9 @@ namespace vesicle::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// The keys of a grid axis: "k1+k2" -> {"k1", "k2"}.
 std::vector<std::string> linked_keys(const std::string& key) {
   std::vector<std::string> keys;
   std::stringstream parts(key);
@@ -29,8 +32,6 @@ std::vector<std::string> linked_keys(const std::string& key) {
   if (key.ends_with('+')) keys.emplace_back();
   return keys;
 }
-
-namespace {
 
 std::string trim(std::string_view text) {
   const auto first = text.find_first_not_of(" \t");

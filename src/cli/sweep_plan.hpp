@@ -20,9 +20,6 @@ struct GridAxis {
   std::vector<std::string> values;
 };
 
-/// The keys of a grid axis: "k1+k2" -> {"k1", "k2"}.
-std::vector<std::string> linked_keys(const std::string& key);
-
 /// The axes of `--grid-file FILE` (its `key = [v1, v2]` lines in order; "" = none) followed by
 /// those of the `--grid key=v1,v2` options. Throws vesicle::Error (one line) for a malformed
 /// option or file, no axis at all, a key given twice, or a grid key also given in `overrides`.
