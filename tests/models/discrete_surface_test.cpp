@@ -132,7 +132,8 @@ TEST(TopologyChange, StepsSolveOnTheNewMeshAsFreshStepsDo) {
   EXPECT_EQ(surface.topology_revision(), before + 1);
   EXPECT_EQ(surface.mesh().n_triangles(), level2.mesh.n_triangles());
   const StepFields replaced = solve_steps(surface, ch, flow);
-  EXPECT_EQ(flow.layout().size(), SurfaceFlowStep::system_size(level2.mesh, par));
+  EXPECT_EQ(flow.layout().size() + SurfaceFlowStep::eliminable_constraints(par),
+            SurfaceFlowStep::system_size(level2.mesh, par));
   EXPECT_EQ(ch.layout().size(), CahnHilliardStep::system_size(level2.mesh));
   EXPECT_EQ(replaced.u.size(), 3 * level2.mesh.n_p2_nodes());
 
