@@ -1,8 +1,9 @@
 #pragma once
 // What an interrupted convergence study needs besides its reference run's checkpoint: the
 // reference's area at t = 0 and error maxima so far, and every comparison made up to the
-// checkpoint (docs/validation.md 3, "Long studies"). The compared levels are not saved: they
-// are short by construction (tau ~ h^3) and run again, to the same bits for the same threads.
+// checkpoint (docs/checkpoints.md, "Convergence studies"). The compared levels are not saved:
+// they are short by construction (tau ~ h^3) and run again, to the same bits for the same
+// threads.
 #include <filesystem>
 #include <functional>
 #include <string>
