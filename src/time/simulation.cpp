@@ -143,7 +143,14 @@ const StepDiagnostics& Simulation::step(Real tau) {
     d.ch_assembly_s = ch.assembly_seconds;
     d.ch_solve_s = ch.solve_seconds;
   }
-  const Real E_after_ch = total_energy(surface_.geometry(), next, par);  // H^{n-1}, u^{n-1}
+  // The energy split: each energy of the stages on S^{n-1} once, summed as total_energy does.
+  const SurfaceGeometry& old_surface = surface_.geometry();
+  const Real E_GL = par.has_phase_field() ? ginzburg_landau_energy(old_surface, next.phi, par) : 0;
+  const auto E_H = [&](const VecX& H) {
+    return H.size() ? helfrich_energy(old_surface, next.phi, H, par) : 0.0;
+  };
+  const Real E_H_old = E_H(fields_.H);
+  const Real E_after_ch = kinetic_energy(old_surface, fields_.u) + E_GL + E_H_old;
   // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
   const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
@@ -159,10 +166,11 @@ const StepDiagnostics& Simulation::step(Real tau) {
   measure_dissipation(surface_.geometry(), next, par, d);
   check_finite(d, {{"phi", &next.phi}, {"mu", &next.mu}, {"u", &next.u}, {"p", &next.p},
                    {"H", &flow.H}, {"Y", &flow.Y}});
-  const Real E_after_u = total_energy(surface_.geometry(), next, par);  // H^{n-1}
+  const Real E_K = kinetic_energy(old_surface, next.u);
+  const Real E_after_u = E_K + E_GL + E_H_old;
   const bool moves = par.surface_moves();
   if (moves) next.H = flow.H;
-  const Real E_after_flow = total_energy(surface_.geometry(), next, par);
+  const Real E_after_flow = moves ? E_K + E_GL + E_H(next.H) : E_after_u;
   const Real E_after_normal =
       moves ? energy_after_normal_motion(next, tau, flow.Y, d) : E_after_flow;
   // (3) Move the nodes, (4) lift: nodal values are kept as they are.
