@@ -3,6 +3,7 @@ add_library(vesicle_models STATIC
   discrete_surface.cpp
   shape_operator.cpp
   surface_flow_step.cpp
+  bgn_defect.cpp
   cahn_hilliard_step.cpp
   energies.cpp
   rigid_motion.cpp

@@ -12,6 +12,12 @@ enum class ShapeOperatorMethod {
   projected_normal  ///< B_h = -P grad(Pi_h nu_h), Pi_h the L2 projection onto (P2)^3
 };
 
+/// What the tangential node motion of the mesh equation aims at (MODEL.md 3.3).
+enum class MeshRedistribution {
+  balance,     ///< BGN balance of the new nodes on S^{n-1}, every step (the paper's scheme)
+  incremental  ///< the balance up to the tangential defect of the previous step (rest stays rest)
+};
+
 /// Which equations are solved (MODEL.md 6).
 enum class ReducedModel {
   full,                  ///< two-phase fluid deformable surface
@@ -35,6 +41,7 @@ struct ModelParameters {
   /// Default from the energy law: with the projected normal the spatial part of the residual r^n
   /// is about zero on levels 2-3, with the P2 map's B it is 0.013 and 0.007 (docs/validation.md).
   ShapeOperatorMethod shape_operator = ShapeOperatorMethod::projected_normal;
+  MeshRedistribution redistribution = MeshRedistribution::balance;
   ReducedModel model = ReducedModel::full;
 
   /// Rescaled line tension s~ = 3 / (2 sqrt 2) sigma: the 1D tanh profile of W carries

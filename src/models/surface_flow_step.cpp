@@ -5,7 +5,9 @@
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
 #include "linalg/bordered_matrix.hpp"
+#include "geometry/nodal_normals.hpp"
 #include "linalg/make_linear_solver.hpp"
+#include "models/bgn_defect.hpp"
 #include "models/material_functions.hpp"
 
 namespace vesicle {
@@ -267,6 +269,14 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
       for (int c = 0; c < 3; ++c) p1_mass_[tri[c]] += p1_local[c];
     }
   });
+  if (moving_ && par.redistribution == MeshRedistribution::incremental) {
+    // Keep the tangential defect of (H^{n-1}, X^{n-1}): Y = 0 then solves a step at rest, and
+    // in motion the nodes keep the balance they had, to first order in Y.
+    VESICLE_CHECK(in.H_old != nullptr, "surface flow step: incremental redistribution needs H^{n-1}");
+    const Points defect =
+        tangential_part(bgn_defect(geometry, *in.H_old), nodal_normals(geometry));
+    rhs_.segment(layout.offset(kY), layout.field_size(kY)) += to_blocked(defect);
+  }
 }
 
 FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {

@@ -32,6 +32,8 @@ struct FlowStepInput {
   /// The momenta u^n must have when parameters.conserve_momentum is on (moving surface). A
   /// simulation passes its initial momenta times the friction decay so far (zero from rest).
   Momenta momenta{};
+  /// H^{n-1} (P2): needed on a moving surface with MeshRedistribution::incremental.
+  const VecX* H_old = nullptr;
 };
 
 /// Result of one flow step.

@@ -154,7 +154,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
   const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
-  const FlowStepResult flow = flow_->solve({&next.phi, &next.mu, &fields_.u, &w_, tau, target});
+  const FlowStepResult flow = flow_->solve({&next.phi, &next.mu, &fields_.u, &w_, tau, target, &fields_.H});
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;

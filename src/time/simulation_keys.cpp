@@ -79,6 +79,8 @@ ConfigSchema make_simulation_schema() {
                     "on a moving surface, hold momentum and angular momentum at their initial values decayed by friction, as in the continuous model, by six Lagrange multipliers in the flow solve: the discrete forces have a net force and torque of discretization size that accelerate and spin the whole vesicle (docs/model.md); false = the paper's scheme");
   s.declare_choice ("shape_operator", "projected_normal", {"p2_map", "projected_normal"},
                     "B_h from the P2 map's second derivatives, or -P grad of the L2-projected P2 normal (MODEL.md 3.3)");
+  s.declare_choice ("redistribution", "balance", {"balance", "incremental"},
+                    "tangential node motion of the mesh equation: the new nodes in BGN balance on S^{n-1} every step (the paper's scheme), or that balance up to the tangential defect of the previous step, so that a vesicle at rest keeps its nodes (MODEL.md 3.3, docs/results/equilibrium.md)");
   s.declare_integer("quadrature_degree", 8, R::closed(1, 17),  "", "exact degree of the triangle quadrature rule (>= 8 advised, MODEL.md 3.1)");
   s.declare_integer("pre_relax_steps", 100, R::at_least(0),    "", "at most this many mesh relaxation solves (u = 0, no normal motion) before step 1; 0 = no pre-relaxation");
   s.declare_real   ("pre_relax_tol", 1e-5, R::greater_than(0), "1", "pre-relaxation stops once the largest node displacement of a solve is below this times the longest edge");

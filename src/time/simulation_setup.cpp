@@ -61,6 +61,9 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
   m.shape_operator = c.get_string("shape_operator") == "projected_normal"
                          ? ShapeOperatorMethod::projected_normal
                          : ShapeOperatorMethod::p2_map;
+  m.redistribution = c.get_string("redistribution") == "incremental"
+                         ? MeshRedistribution::incremental
+                         : MeshRedistribution::balance;
   m.model = reduced_model(c.get_string("model"));
 
   SimulationSettings& s = setup.settings;
