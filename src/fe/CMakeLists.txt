@@ -4,5 +4,6 @@ add_library(vesicle_fe STATIC
   quadrature.cpp
   triangle_quadrature_tables.cpp
   reference_tables.cpp
+  field_transfer.cpp
 )
 target_link_libraries(vesicle_fe PUBLIC vesicle_mesh)

@@ -1,6 +1,7 @@
 add_library(vesicle_models STATIC
   laplace_beltrami_problem.cpp
   discrete_surface.cpp
+  surface_modification.cpp
   shape_operator.cpp
   surface_flow_step.cpp
   cahn_hilliard_step.cpp

@@ -6,4 +6,6 @@ vesicle_add_test(mesh_test LABEL quick
     ellipsoid_test.cpp
     torus_test.cpp
     mesh_quality_test.cpp
+    newest_vertex_bisection_test.cpp
+    edge_swap_test.cpp
   LIBS vesicle_mesh GTest::gmock)

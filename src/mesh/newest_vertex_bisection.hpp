@@ -1,0 +1,71 @@
+#pragma once
+// Conforming local refinement and coarsening of a closed triangulation by newest-vertex bisection
+// (MODEL.md 8), with the refinement history that coarsening undoes.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "mesh/mesh_change.hpp"
+
+namespace vesicle {
+
+/// The forest of bisections over a base mesh and its conforming leaf mesh.
+///
+/// Every element has a refinement edge; bisecting it joins the edge's midpoint (the new, "newest"
+/// vertex) to the opposite vertex, and each child's refinement edge is the one opposite the newest
+/// vertex. An element is bisected only together with the neighbour across its refinement edge,
+/// whose refinement edge must be the same edge (the neighbour is bisected first, recursively, until
+/// it is), so every leaf mesh is conforming: no hanging nodes, and each bisected edge's midpoint
+/// has the four children of the two elements around it. Two bisections halve the element size:
+/// generation 2L is the size of an L-times uniformly refined base mesh (for an icosphere of level
+/// l, the icosphere of level l + L). The base triangles' refinement edges pair them up
+/// (matching_refinement_edges), the condition under which this holds.
+///
+/// Numbering, so that coarsening everything back gives the base mesh bitwise: vertices are the base
+/// vertices, then the new ones in order of creation (removing a vertex shifts the later ones down);
+/// triangles are the leaves in depth-first order over the base triangles (a base triangle that is a
+/// leaf keeps its vertex order; a child's vertex order starts at its newest vertex).
+class NewestVertexBisection {
+ public:
+  /// base: a closed surface mesh, never coarsened below. vertices: its vertex positions (row v =
+  /// vertex v; at least n_vertices rows, e.g. all P2 nodes), used once to choose refinement edges.
+  NewestVertexBisection(TriangleMesh base, const Points& vertices);
+
+  /// The current (leaf) mesh.
+  const TriangleMesh& mesh() const { return mesh_; }
+  /// Number of bisections between triangle t of mesh() and its base triangle.
+  int generation(Index t) const { return elements_[leaves_[t]].generation; }
+
+  /// Bisects every marked triangle of mesh() once, and whatever conformity requires. Throws
+  /// vesicle::Error for an index outside [0, mesh().n_triangles()).
+  MeshChange refine(const std::vector<Index>& marked);
+  /// Undoes bisections whose four children are all marked (and, repeatedly, those whose children
+  /// have all become marked parents), never below the base mesh. Throws like refine().
+  MeshChange coarsen(const std::vector<Index>& marked);
+
+ private:
+  using Triangle = TriangleMesh::Triangle;
+  struct Element {
+    Triangle v;  // v[0] opposite the refinement edge (v[1], v[2]); counter-clockwise
+    Index parent = -1;
+    std::array<Index, 2> children{-1, -1};
+    int generation = 0;
+    bool is_leaf() const { return children[0] < 0; }
+  };
+  // The vertex order element e has in the mesh (a base triangle keeps its own).
+  const Triangle& mesh_triangle(Index e) const {
+    return e < static_cast<Index>(base_triangles_.size()) ? base_triangles_[e] : elements_[e].v;
+  }
+  std::vector<bool> marked_leaves(const std::vector<Index>& marked, const char* operation) const;
+  void rebuild_mesh();
+
+  std::vector<Triangle> base_triangles_;
+  Index n_base_vertices_;
+  std::vector<Element> elements_;  // the base triangles first, then their descendants
+  std::unordered_map<std::uint64_t, Index> midpoints_;  // bisected edge -> its midpoint vertex
+  Index n_vertices_ = 0;
+  std::vector<Index> leaves_;  // triangle t of mesh_ is element leaves_[t]
+  TriangleMesh mesh_;
+};
+
+}  // namespace vesicle

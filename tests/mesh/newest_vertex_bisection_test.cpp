@@ -1,0 +1,154 @@
+// Newest-vertex bisection: conforming leaf meshes at every step, two bisections of everything are
+// one uniform refinement, neighbours differ by at most one generation, and coarsening undoes
+// refinement bitwise.
+#include "mesh/newest_vertex_bisection.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "common/error.hpp"
+#include "mesh/icosphere.hpp"
+#include "mesh/refinement_edges.hpp"
+#include "mesh/torus.hpp"
+
+namespace vesicle {
+namespace {
+
+std::vector<Index> all_triangles(const TriangleMesh& mesh) {
+  std::vector<Index> t(mesh.n_triangles());
+  std::iota(t.begin(), t.end(), 0);
+  return t;
+}
+
+// The triangles around one vertex: refined again and again, a point singularity of the size.
+std::vector<Index> fan(const TriangleMesh& mesh, Index vertex) {
+  std::vector<Index> t;
+  for (Index i = 0; i < mesh.n_triangles(); ++i) {
+    const auto& tri = mesh.triangle(i);
+    if (std::find(tri.begin(), tri.end(), vertex) != tri.end()) t.push_back(i);
+  }
+  return t;
+}
+
+int largest_generation_jump(const NewestVertexBisection& bisection) {
+  const TriangleMesh& mesh = bisection.mesh();
+  int jump = 0;
+  for (Index e = 0; e < mesh.n_edges(); ++e) {
+    const auto& tris = mesh.edge_triangles(e);
+    jump = std::max(jump, std::abs(bisection.generation(tris[0]) - bisection.generation(tris[1])));
+  }
+  return jump;
+}
+
+// Every triangle shares its refinement edge with the neighbour across it (a perfect matching), on
+// the sphere and on a torus.
+TEST(NewestVertexBisection, RefinementEdgesPairNeighbours) {
+  for (const SurfaceMeshData& data :
+       {make_icosphere(0), make_icosphere(3), make_icosphere(5), make_torus(1.0, 0.4, 24, 10)}) {
+    const std::vector<int> edge = matching_refinement_edges(data.mesh, data.nodes);
+    for (Index t = 0; t < data.mesh.n_triangles(); ++t) {
+      const Index e = data.mesh.triangle_edge(t, edge[t]);
+      const auto& pair = data.mesh.edge_triangles(e);
+      const Index other = pair[0] == t ? pair[1] : pair[0];
+      ASSERT_EQ(data.mesh.triangle_edge(other, edge[other]), e) << "triangle " << t;
+    }
+  }
+}
+
+TEST(NewestVertexBisection, BisectingEverythingTwiceGivesTheNextIcosphereLevel) {
+  for (int level = 0; level <= 3; ++level) {
+    const SurfaceMeshData coarse = make_icosphere(level);
+    const SurfaceMeshData fine = make_icosphere(level + 1);
+    NewestVertexBisection bisection(coarse.mesh, coarse.nodes);
+    bisection.refine(all_triangles(bisection.mesh()));
+    bisection.refine(all_triangles(bisection.mesh()));
+    const TriangleMesh& mesh = bisection.mesh();
+    EXPECT_EQ(mesh.n_triangles(), fine.mesh.n_triangles()) << "level " << level;
+    EXPECT_EQ(mesh.n_vertices(), fine.mesh.n_vertices()) << "level " << level;
+    EXPECT_EQ(mesh.n_edges(), fine.mesh.n_edges()) << "level " << level;
+    for (Index t = 0; t < mesh.n_triangles(); ++t) ASSERT_EQ(bisection.generation(t), 2);
+    EXPECT_NO_THROW(mesh.check_closed_surface("refined icosphere"));
+  }
+}
+
+TEST(NewestVertexBisection, LocalRefinementIsConformingWithOneGenerationBetweenNeighbours) {
+  const SurfaceMeshData sphere = make_icosphere(2);
+  const SurfaceMeshData torus = make_torus(1.0, 0.4, 16, 8);
+  for (const SurfaceMeshData* data : {&sphere, &torus}) {
+    NewestVertexBisection bisection(data->mesh, data->nodes);
+    int finest = 0;
+    for (int step = 0; step < 10; ++step) {
+      const MeshChange change = bisection.refine(fan(bisection.mesh(), 0));
+      const TriangleMesh& mesh = bisection.mesh();
+      ASSERT_NO_THROW(mesh.check_closed_surface("locally refined mesh"));
+      EXPECT_EQ(mesh.euler_characteristic(), data->mesh.euler_characteristic());
+      EXPECT_LE(largest_generation_jump(bisection), 1) << "step " << step;
+      ASSERT_EQ(change.nodes.size(), static_cast<std::size_t>(mesh.n_p2_nodes()));
+      ASSERT_EQ(change.triangles.size(), static_cast<std::size_t>(mesh.n_triangles()));
+      for (const NodeOrigin& node : change.nodes) {
+        ASSERT_TRUE(node.old_node >= 0 || node.old_triangle >= 0);
+      }
+      for (Index t = 0; t < mesh.n_triangles(); ++t) {
+        finest = std::max(finest, bisection.generation(t));
+      }
+    }
+    EXPECT_GE(finest, 10) << "the fan of vertex 0 is bisected on every step";
+    EXPECT_LT(bisection.mesh().n_triangles(), 4 * data->mesh.n_triangles())
+        << "refinement stays local";
+  }
+}
+
+TEST(NewestVertexBisection, CoarseningEverythingGivesBackTheBaseMeshBitwise) {
+  const SurfaceMeshData data = make_icosphere(2);
+  NewestVertexBisection bisection(data.mesh, data.nodes);
+  for (int step = 0; step < 6; ++step) bisection.refine(fan(bisection.mesh(), 3));
+  bisection.refine(all_triangles(bisection.mesh()));
+  ASSERT_GT(bisection.mesh().n_triangles(), 2 * data.mesh.n_triangles());
+  for (int step = 0; step < 3; ++step) {
+    const MeshChange change = bisection.coarsen(all_triangles(bisection.mesh()));
+    EXPECT_FALSE(change.is_refinement());
+    ASSERT_NO_THROW(bisection.mesh().check_closed_surface("coarsened mesh"));
+    for (const NodeOrigin& node : change.nodes) ASSERT_GE(node.old_node, 0);
+  }
+  EXPECT_EQ(bisection.mesh().n_vertices(), data.mesh.n_vertices());
+  EXPECT_EQ(bisection.mesh().triangles(), data.mesh.triangles());
+  EXPECT_EQ(bisection.mesh().edges(), data.mesh.edges());
+  // Nothing below the base mesh.
+  bisection.coarsen(all_triangles(bisection.mesh()));
+  EXPECT_EQ(bisection.mesh().triangles(), data.mesh.triangles());
+}
+
+TEST(NewestVertexBisection, CoarseningOnlyWhereAllChildrenAreMarked) {
+  const SurfaceMeshData data = make_icosphere(1);
+  NewestVertexBisection bisection(data.mesh, data.nodes);
+  bisection.refine(all_triangles(bisection.mesh()));
+  const TriangleMesh refined = bisection.mesh();
+  // One triangle of each child quadruple is missing: nothing can be undone.
+  std::vector<Index> marked = all_triangles(refined);
+  marked.erase(std::remove_if(marked.begin(), marked.end(), [](Index t) { return t % 2 == 0; }),
+               marked.end());
+  bisection.coarsen(marked);
+  EXPECT_EQ(bisection.mesh().triangles(), refined.triangles());
+  bisection.coarsen(fan(bisection.mesh(), data.mesh.n_vertices()));  // the first new vertex
+  EXPECT_EQ(bisection.mesh().n_triangles(), refined.n_triangles() - 2);
+  EXPECT_EQ(bisection.mesh().n_vertices(), refined.n_vertices() - 1);
+  EXPECT_NO_THROW(bisection.mesh().check_closed_surface("coarsened mesh"));
+}
+
+TEST(NewestVertexBisection, MarkedIndexOutsideTheMeshIsAnError) {
+  const SurfaceMeshData data = make_icosphere(0);
+  NewestVertexBisection bisection(data.mesh, data.nodes);
+  try {
+    bisection.refine({0, 20});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "refine: marked triangle 20 outside [0, 20)");
+  }
+  EXPECT_THROW(bisection.coarsen({-1}), Error);
+  EXPECT_EQ(bisection.mesh().n_triangles(), 20);
+}
+
+}  // namespace
+}  // namespace vesicle
