@@ -13,12 +13,14 @@
 #include "common/observed_order.hpp"
 #include "fe/field_transfer.hpp"
 #include "io/mesh_reader.hpp"
+#include "linalg/make_linear_solver.hpp"
 #include "mesh/edge_swap.hpp"
 #include "mesh/ellipsoid.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/newest_vertex_bisection.hpp"
 #include "mesh/torus.hpp"
 #include "mesh_fixtures.hpp"
+#include "models/cahn_hilliard_step.hpp"
 #include "models/energies.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/surface_flow_step.hpp"
@@ -330,6 +332,76 @@ TEST(EdgeSwap, KeepsTheIntegralOfPhi) {
   EXPECT_GT(std::abs(integral(surface.geometry(), interpolated) - phi_integral), 1e-9);
   EXPECT_NEAR(integral(surface.geometry(), fields.phi), phi_integral,
               1e-14 * surface.geometry().area());
+}
+
+// The coupled step of MODEL.md 3.4 by hand (what time/Simulation does, without its diagnostics):
+// Cahn-Hilliard, then flow and surface update on S^{n-1}, then the move. Returns E^n.
+struct CoupledRun {
+  CoupledRun(const SurfaceMeshData& data, const ModelParameters& par)
+      : par(par),
+        surface(data, exact_rule(), par.shape_operator),
+        ch(surface, par, make_linear_solver("umfpack")),
+        flow(surface, par,
+             make_linear_solver("umfpack", SurfaceFlowStep::eliminable_constraints(par))) {
+    const Index n = surface.mesh().n_p2_nodes();
+    fields.phi = phi0(data.nodes, 1.0 / (std::sqrt(2.0) * par.eps));
+    fields.mu = VecX::Zero(n);
+    fields.u = VecX::Zero(3 * n);
+    fields.p = VecX::Zero(surface.mesh().n_vertices());
+    fields.H = discrete_mean_curvature(surface);
+    fields.Y = VecX::Zero(3 * n);
+  }
+  Real energy() const { return total_energy(surface.geometry(), fields, par); }
+  Real step(Real tau) {
+    const VecX w = fields.u - fields.Y / tau;
+    const CahnHilliardResult c = ch.solve(fields.phi, fields.H, w, tau);
+    const FlowStepResult f = flow.solve({&c.phi, &c.mu, &fields.u, &w, tau});
+    surface.move_nodes(to_points(f.Y));
+    fields = {c.phi, c.mu, f.u, f.p, f.H, f.Y};
+    return energy();
+  }
+  ModelParameters par;
+  DiscreteSurface surface;
+  CahnHilliardStep ch;
+  SurfaceFlowStep flow;
+  SurfaceFields fields;
+};
+
+// A run refined twice around the interface of phi0 after its first step: the refinement leaves
+// the energy as it was (with the exact rule; at degree 8 it changes by the quadrature error), the
+// steps (their layouts, patterns and factorizations rebuilt from the
+// topology revision) go on on the finer mesh, the energy keeps decreasing, and it stays near the
+// energy of the same run without refinement. Measured (level 2, eps 0.2, tau 0.01): E 7.71434 after
+// step 1; after step 3, 7.71288 uniform and 7.70872 adapted (the energy drops faster on the finer
+// interface).
+TEST(AdaptedSteps, RefinementKeepsTheEnergyAndTheNextStepsRun) {
+  const ModelParameters par = parameters();
+  const SurfaceMeshData data = make_icosphere(2);
+  const Real tau = 1e-2;
+  CoupledRun uniform(data, par);
+  CoupledRun adapted(data, par);
+  std::vector<Real> E_uniform{uniform.energy(), uniform.step(tau)};
+  std::vector<Real> E_adapted{adapted.energy(), adapted.step(tau)};
+  ASSERT_EQ(E_adapted[1], E_uniform[1]);
+
+  NewestVertexBisection bisection(adapted.surface.mesh(), adapted.surface.geometry().nodes());
+  for (int round = 0; round < 2; ++round) {
+    modify_surface(adapted.surface, adapted.fields,
+                   bisection.refine(interface_band(bisection.mesh(), adapted.fields.phi)));
+  }
+  ASSERT_GT(adapted.surface.mesh().n_triangles(), 2 * data.mesh.n_triangles());
+  EXPECT_NEAR(adapted.energy(), E_adapted[1], 1e-13 * E_adapted[1]);
+  for (int n = 2; n <= 3; ++n) {
+    E_uniform.push_back(uniform.step(tau));
+    E_adapted.push_back(adapted.step(tau));
+  }
+  for (std::size_t n = 0; n < E_adapted.size(); ++n) {
+    std::printf("step %zu: E uniform %.10f adapted %.10f\n", n, E_uniform[n], E_adapted[n]);
+  }
+  for (std::size_t n = 2; n < E_adapted.size(); ++n) {
+    EXPECT_LT(E_adapted[n], E_adapted[n - 1]) << "step " << n;
+    EXPECT_NEAR(E_adapted[n], E_uniform[n], 1e-2 * E_uniform[n]) << "step " << n;
+  }
 }
 
 }  // namespace
