@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "mesh/edge_lookup.hpp"
+#include "mesh/edge_swap.hpp"
 #include "mesh/refinement_edges.hpp"
 
 namespace vesicle {
@@ -20,24 +21,23 @@ constexpr int max_closure_depth = 10000;
 }  // namespace
 
 NewestVertexBisection::NewestVertexBisection(TriangleMesh base, const Points& vertices)
-    : base_triangles_(base.triangles()),
-      n_base_vertices_(base.n_vertices()),
-      n_vertices_(base.n_vertices()) {
+    : n_base_vertices_(base.n_vertices()), n_vertices_(base.n_vertices()) {
   VESICLE_CHECK(vertices.rows() >= base.n_vertices(),
                 "newest-vertex bisection: " << base.n_vertices() << " vertex positions needed, got "
                                             << vertices.rows());
   base.check_closed_surface("newest-vertex bisection base mesh");
   const std::vector<int> refinement_edge = matching_refinement_edges(base, vertices);
-  elements_.reserve(base_triangles_.size());
+  elements_.reserve(base.n_triangles());
   for (Index t = 0; t < base.n_triangles(); ++t) {
-    const Triangle& tri = base_triangles_[t];
+    const Triangle& tri = base.triangle(t);
     const int j = refinement_edge[t];
     Element e;
     e.v = {tri[(j + 2) % 3], tri[j], tri[(j + 1) % 3]};
+    e.mesh_v = tri;
     elements_.push_back(e);
+    roots_.push_back(t);
   }
-  leaves_.resize(elements_.size());
-  for (Index e = 0; e < static_cast<Index>(elements_.size()); ++e) leaves_[e] = e;
+  leaves_ = roots_;
   mesh_ = std::move(base);
 }
 
@@ -57,18 +57,18 @@ void NewestVertexBisection::rebuild_mesh() {
   leaves_.clear();
   std::vector<Triangle> triangles;
   std::vector<Index> stack;
-  for (Index root = static_cast<Index>(base_triangles_.size()) - 1; root >= 0; --root) {
-    stack.push_back(root);
-  }
+  for (auto root = roots_.rbegin(); root != roots_.rend(); ++root) stack.push_back(*root);
   while (!stack.empty()) {
     const Index e = stack.back();
     stack.pop_back();
     if (elements_[e].is_leaf()) {
       leaves_.push_back(e);
-      triangles.push_back(mesh_triangle(e));
+      triangles.push_back(elements_[e].mesh_v);
     } else {
-      stack.push_back(elements_[e].children[1]);
-      stack.push_back(elements_[e].children[0]);
+      // A child replaced by a swap is gone (-1).
+      for (int c = 1; c >= 0; --c) {
+        if (elements_[e].children[c] >= 0) stack.push_back(elements_[e].children[c]);
+      }
     }
   }
   mesh_ = TriangleMesh(n_vertices_, std::move(triangles));
@@ -80,7 +80,7 @@ MeshChange NewestVertexBisection::refine(const std::vector<Index>& marked) {
   const Index old_n_vertices = n_vertices_;
 
   // Per element made in this call: the old triangle it lies in and its corners' reference
-  // coordinates there, in mesh_triangle() order (an old leaf: the reference triangle itself).
+  // coordinates there, in the mesh's vertex order (an old leaf: the reference triangle itself).
   std::vector<Index> old_triangle(elements_.size(), -1);
   std::vector<std::array<Vec2, 3>> corners(elements_.size());
   for (Index t = 0; t < old.n_triangles(); ++t) {
@@ -88,7 +88,7 @@ MeshChange NewestVertexBisection::refine(const std::vector<Index>& marked) {
     corners[leaves_[t]] = {corner(0), corner(1), corner(2)};
   }
   auto corner_of = [&](Index e, Index vertex) {
-    const Triangle& tri = mesh_triangle(e);
+    const Triangle& tri = elements_[e].mesh_v;
     return corners[e][tri[0] == vertex ? 0 : tri[1] == vertex ? 1 : 2];
   };
   std::vector<NodeOrigin> new_vertices;  // origin of vertex old_n_vertices + i
@@ -117,8 +117,13 @@ MeshChange NewestVertexBisection::refine(const std::vector<Index>& marked) {
     const std::array<Triangle, 2> child_v{Triangle{m, v0, v1}, Triangle{m, v2, v0}};
     for (int c = 0; c < 2; ++c) {
       const Index child = static_cast<Index>(elements_.size());
-      elements_.push_back({child_v[c], e, {-1, -1}, parent.generation + 1});
+      Element element;
+      element.v = element.mesh_v = child_v[c];
+      element.parent = e;
+      element.generation = parent.generation + 1;
+      elements_.push_back(element);
       elements_[e].children[c] = child;
+      elements_[e].bisected = true;
       old_triangle.push_back(old_triangle[e]);
       corners.push_back({xi_m, corner_of(e, child_v[c][1]), corner_of(e, child_v[c][2])});
     }
@@ -217,15 +222,16 @@ MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked) {
       const Index p = elements_[e].parent;
       if (p < 0 || elements_[p].children[0] != e) continue;
       const Index sibling = elements_[p].children[1];
-      if (is_marked[e] && elements_[sibling].is_leaf() && is_marked[sibling]) {
+      if (sibling >= 0 && is_marked[e] && elements_[sibling].is_leaf() && is_marked[sibling]) {
         parents[elements_[e].v[0]].push_back(p);
       }
     }
     for (Index m = n_base_vertices_; m < n_vertices_; ++m) {
       if (removed[m] || fan_size[m] != 4 || parents[m].size() != 2) continue;
       for (Index p : parents[m]) {
-        for (Index c : elements_[p].children) elements_[c].parent = -2;  // dead
+        for (Index c : elements_[p].children) elements_[c].alive = false;
         elements_[p].children = {-1, -1};
+        elements_[p].bisected = false;
         is_marked[p] = true;
       }
       const Element& p = elements_[parents[m][0]];
@@ -237,7 +243,7 @@ MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked) {
     if (merged) {
       leaves_.clear();
       for (Index e = 0; e < static_cast<Index>(elements_.size()); ++e) {
-        if (elements_[e].parent != -2 && elements_[e].is_leaf()) leaves_.push_back(e);
+        if (elements_[e].alive && elements_[e].is_leaf()) leaves_.push_back(e);
       }
     }
   }
@@ -254,16 +260,18 @@ MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked) {
   std::vector<Element> kept;
   std::vector<Index> new_element(elements_.size(), -1);
   for (Index e = 0; e < static_cast<Index>(elements_.size()); ++e) {
-    if (elements_[e].parent == -2) continue;
+    if (!elements_[e].alive) continue;
     new_element[e] = static_cast<Index>(kept.size());
     kept.push_back(elements_[e]);
   }
   for (Element& e : kept) {
     for (Index& v : e.v) v = new_vertex[v];
+    for (Index& v : e.mesh_v) v = new_vertex[v];
     if (e.parent >= 0) e.parent = new_element[e.parent];
-    if (!e.is_leaf()) e.children = {new_element[e.children[0]], new_element[e.children[1]]};
+    for (Index& c : e.children) c = c >= 0 ? new_element[c] : -1;
   }
   elements_ = std::move(kept);
+  for (Index& root : roots_) root = new_element[root];
   std::unordered_map<std::uint64_t, Index> midpoints;
   for (const auto& [key, m] : midpoints_) {
     midpoints[edge_key(new_vertex[key >> 32], new_vertex[key & 0xffffffffu])] = new_vertex[m];
@@ -283,6 +291,47 @@ MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked) {
     const Index old_edge = old_edges.find(a, b);
     change.nodes[n_vertices_ + e].old_node =
         old_edge >= 0 ? old_n_vertices + old_edge : restored.at(edge_key(a, b));
+  }
+  return change;
+}
+
+MeshChange NewestVertexBisection::swap_edges(const std::vector<Index>& edges,
+                                             const Points& vertices) {
+  const MeshChange swapped = vesicle::swap_edges(mesh_, vertices, edges);
+  for (Index edge : edges) {
+    // vesicle::swap_edges keeps the triangle indices of the pair, which share the new diagonal.
+    const auto pair = mesh_.edge_triangles(edge);
+    const int generation = std::min(generation_of(pair[0]), generation_of(pair[1]));
+    const Triangle& a = swapped.mesh.triangle(pair[0]);
+    const Triangle& b = swapped.mesh.triangle(pair[1]);
+    for (Index t : pair) {
+      const Index old = leaves_[t];
+      elements_[old].alive = false;
+      const Index parent = elements_[old].parent;
+      if (parent >= 0) {
+        for (Index& c : elements_[parent].children) c = c == old ? -1 : c;
+      }
+      Element root;
+      root.mesh_v = swapped.mesh.triangle(t);
+      // The vertex not on the diagonal first: the diagonal is the refinement edge of both.
+      const Triangle& other = t == pair[0] ? b : a;
+      int j = 0;
+      while (std::find(other.begin(), other.end(), root.mesh_v[j]) != other.end()) ++j;
+      root.v = {root.mesh_v[j], root.mesh_v[(j + 1) % 3], root.mesh_v[(j + 2) % 3]};
+      root.generation = generation;
+      roots_.push_back(static_cast<Index>(elements_.size()));
+      elements_.push_back(root);
+    }
+  }
+  std::erase_if(roots_, [&](Index e) { return !elements_[e].alive; });
+  rebuild_mesh();
+  // The swapped mesh is this one up to the order of the triangles: match the edges by vertices.
+  MeshChange change{mesh_, std::vector<NodeOrigin>(mesh_.n_p2_nodes()), {}};
+  const EdgeLookup swapped_edges(swapped.mesh);
+  for (Index v = 0; v < n_vertices_; ++v) change.nodes[v] = swapped.nodes[v];
+  for (Index e = 0; e < mesh_.n_edges(); ++e) {
+    const Index s = swapped_edges.find(mesh_.edge(e)[0], mesh_.edge(e)[1]);
+    change.nodes[n_vertices_ + e] = swapped.nodes[n_vertices_ + s];
   }
   return change;
 }

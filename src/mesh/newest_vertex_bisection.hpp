@@ -21,10 +21,11 @@ namespace vesicle {
 /// l, the icosphere of level l + L). The base triangles' refinement edges pair them up
 /// (matching_refinement_edges), the condition under which this holds.
 ///
-/// Numbering, so that coarsening everything back gives the base mesh bitwise: vertices are the base
-/// vertices, then the new ones in order of creation (removing a vertex shifts the later ones down);
-/// triangles are the leaves in depth-first order over the base triangles (a base triangle that is a
-/// leaf keeps its vertex order; a child's vertex order starts at its newest vertex).
+/// Numbering, so that coarsening everything back gives the base mesh bitwise (if nothing was
+/// swapped): vertices are the base vertices, then the new ones in order of creation (removing a
+/// vertex shifts the later ones down); triangles are the leaves in depth-first order over the roots
+/// (a base triangle that is a leaf keeps its vertex order; a child's vertex order starts at its
+/// newest vertex).
 class NewestVertexBisection {
  public:
   /// base: a closed surface mesh, never coarsened below. vertices: its vertex positions (row v =
@@ -33,8 +34,9 @@ class NewestVertexBisection {
 
   /// The current (leaf) mesh.
   const TriangleMesh& mesh() const { return mesh_; }
-  /// Number of bisections between triangle t of mesh() and its base triangle.
-  int generation(Index t) const { return elements_[leaves_[t]].generation; }
+  /// Number of bisections between triangle t of mesh() and its base triangle (for a triangle made
+  /// by a swap, the smaller generation of the swapped pair).
+  int generation(Index t) const { return generation_of(t); }
 
   /// Bisects every marked triangle of mesh() once, and whatever conformity requires. Throws
   /// vesicle::Error for an index outside [0, mesh().n_triangles()).
@@ -42,26 +44,32 @@ class NewestVertexBisection {
   /// Undoes bisections whose four children are all marked (and, repeatedly, those whose children
   /// have all become marked parents), never below the base mesh. Throws like refine().
   MeshChange coarsen(const std::vector<Index>& marked);
+  /// Swaps edges of mesh() as vesicle::swap_edges does (same checks and node origins; vertices:
+  /// the current vertex positions). The new pair of each swap becomes a pair of roots of the
+  /// forest, sharing the new edge as their refinement edge: the ancestors of the old pair can no
+  /// longer be coarsened, everything else can. The triangles are renumbered (depth-first order,
+  /// the new roots last).
+  MeshChange swap_edges(const std::vector<Index>& edges, const Points& vertices);
 
  private:
   using Triangle = TriangleMesh::Triangle;
   struct Element {
-    Triangle v;  // v[0] opposite the refinement edge (v[1], v[2]); counter-clockwise
+    Triangle v;       // v[0] opposite the refinement edge (v[1], v[2]); counter-clockwise
+    Triangle mesh_v;  // the same vertices in the order of the mesh (a base triangle keeps its own)
     Index parent = -1;
-    std::array<Index, 2> children{-1, -1};
+    std::array<Index, 2> children{-1, -1};  // -1 once replaced by a swap
     int generation = 0;
-    bool is_leaf() const { return children[0] < 0; }
+    bool bisected = false;
+    bool alive = true;  // false once coarsened away or swapped
+    bool is_leaf() const { return !bisected; }
   };
-  // The vertex order element e has in the mesh (a base triangle keeps its own).
-  const Triangle& mesh_triangle(Index e) const {
-    return e < static_cast<Index>(base_triangles_.size()) ? base_triangles_[e] : elements_[e].v;
-  }
+  int generation_of(Index t) const { return elements_[leaves_[t]].generation; }
   std::vector<bool> marked_leaves(const std::vector<Index>& marked, const char* operation) const;
   void rebuild_mesh();
 
-  std::vector<Triangle> base_triangles_;
   Index n_base_vertices_;
-  std::vector<Element> elements_;  // the base triangles first, then their descendants
+  std::vector<Element> elements_;
+  std::vector<Index> roots_;  // the base triangles in order, then the pairs made by swaps
   std::unordered_map<std::uint64_t, Index> midpoints_;  // bisected edge -> its midpoint vertex
   Index n_vertices_ = 0;
   std::vector<Index> leaves_;  // triangle t of mesh_ is element leaves_[t]
