@@ -14,8 +14,9 @@ namespace {
 // Reference coordinates of local vertex k of a triangle (fe/lagrange.hpp's P1 nodes).
 Vec2 corner(int k) { return k == 0 ? Vec2(0, 0) : k == 1 ? Vec2(1, 0) : Vec2(0, 1); }
 
-// The recursion depth beyond which the closure of one bisection is taken to loop: far above the
-// chains of any mesh we run (each step of a chain goes up one generation or to a longer edge).
+// The recursion depth beyond which the closure of one bisection is taken to loop (a defect of the
+// history, not of the input): with matched refinement edges each step of a chain goes to a coarser
+// generation, so chains are a few steps long.
 constexpr int max_closure_depth = 10000;
 
 }  // namespace
