@@ -339,7 +339,7 @@ TEST(EdgeSwap, KeepsTheIntegralOfPhi) {
 struct CoupledRun {
   CoupledRun(const SurfaceMeshData& data, const ModelParameters& par)
       : par(par),
-        surface(data, exact_rule(), par.shape_operator),
+        surface(data, rule(), par.shape_operator),
         ch(surface, par, make_linear_solver("umfpack")),
         flow(surface, par,
              make_linear_solver("umfpack", SurfaceFlowStep::eliminable_constraints(par))) {
@@ -352,6 +352,12 @@ struct CoupledRun {
     fields.Y = VecX::Zero(3 * n);
   }
   Real energy() const { return total_energy(surface.geometry(), fields, par); }
+  // The energy by the exact rule, free of the quadrature error that refinement changes.
+  Real exact_energy() const {
+    const SurfaceGeometry exact(surface.mesh(), surface.geometry().nodes(), exact_rule(),
+                                GeometryCache::none);
+    return total_energy(exact, fields, par);
+  }
   Real step(Real tau) {
     const VecX w = fields.u - fields.Y / tau;
     const CahnHilliardResult c = ch.solve(fields.phi, fields.H, w, tau);
@@ -368,12 +374,11 @@ struct CoupledRun {
 };
 
 // A run refined twice around the interface of phi0 after its first step: the refinement leaves
-// the energy as it was (with the exact rule; at degree 8 it changes by the quadrature error), the
-// steps (their layouts, patterns and factorizations rebuilt from the
-// topology revision) go on on the finer mesh, the energy keeps decreasing, and it stays near the
-// energy of the same run without refinement. Measured (level 2, eps 0.2, tau 0.01): E 7.71434 after
-// step 1; after step 3, 7.71288 uniform and 7.70872 adapted (the energy drops faster on the finer
-// interface).
+// the energy as it was (by the exact rule; by the steps' degree-8 rule up to its quadrature error),
+// the steps (their layouts, patterns and factorizations rebuilt from the topology revision) go on
+// on the finer mesh, the energy keeps decreasing, and it stays near the energy of the same run
+// without refinement. Measured (level 2, eps 0.2, tau 0.01): E 7.71434 after step 1; after step
+// 3, 7.71288 uniform and 7.70872 adapted (the energy drops faster on the finer interface).
 TEST(AdaptedSteps, RefinementKeepsTheEnergyAndTheNextStepsRun) {
   const ModelParameters par = parameters();
   const SurfaceMeshData data = make_icosphere(2);
@@ -383,6 +388,7 @@ TEST(AdaptedSteps, RefinementKeepsTheEnergyAndTheNextStepsRun) {
   std::vector<Real> E_uniform{uniform.energy(), uniform.step(tau)};
   std::vector<Real> E_adapted{adapted.energy(), adapted.step(tau)};
   ASSERT_EQ(E_adapted[1], E_uniform[1]);
+  const Real E_exact = adapted.exact_energy();
 
   NewestVertexBisection bisection(adapted.surface.mesh(), adapted.surface.geometry().nodes());
   for (int round = 0; round < 2; ++round) {
@@ -390,7 +396,9 @@ TEST(AdaptedSteps, RefinementKeepsTheEnergyAndTheNextStepsRun) {
                    bisection.refine(interface_band(bisection.mesh(), adapted.fields.phi)));
   }
   ASSERT_GT(adapted.surface.mesh().n_triangles(), 2 * data.mesh.n_triangles());
-  EXPECT_NEAR(adapted.energy(), E_adapted[1], 1e-13 * E_adapted[1]);
+  EXPECT_NEAR(adapted.exact_energy(), E_exact, 1e-13 * E_exact);
+  EXPECT_NEAR(adapted.energy(), E_adapted[1], 1e-9 * E_adapted[1])
+      << "the degree-8 quadrature error";
   for (int n = 2; n <= 3; ++n) {
     E_uniform.push_back(uniform.step(tau));
     E_adapted.push_back(adapted.step(tau));
