@@ -32,6 +32,9 @@ struct ModelParameters {
   /// On a moving surface, let the momentum and angular momentum change only by friction, as in
   /// the continuous model (the discrete forces have a net force and torque of discretization size).
   bool conserve_momentum = true;
+  /// On a moving surface, hold the enclosed volume at its initial value by a Lagrange multiplier
+  /// (an osmotic pressure); false = the paper's model, which keeps only the area.
+  bool volume_constraint = false;
   /// Default from the energy law: with the projected normal the spatial part of the residual r^n
   /// is about zero on levels 2-3, with the P2 map's B it is 0.013 and 0.007 (docs/validation.md).
   ShapeOperatorMethod shape_operator = ShapeOperatorMethod::projected_normal;

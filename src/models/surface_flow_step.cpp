@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
+#include "geometry/enclosed_volume.hpp"
 #include "linalg/bordered_matrix.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "models/material_functions.hpp"
@@ -132,6 +133,7 @@ void SurfaceFlowStep::follow_topology() {
   topology_revision_ = surface_->topology_revision();
   pattern_analyzed_ = false;
   last_solution_.resize(0);
+  last_volume_response_.resize(0);
 }
 
 Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
@@ -141,7 +143,8 @@ Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParamete
 }
 
 int SurfaceFlowStep::eliminable_constraints(const ModelParameters& parameters) {
-  return parameters.surface_moves() && parameters.conserve_momentum ? 6 : 0;
+  if (!parameters.surface_moves()) return 0;
+  return (parameters.conserve_momentum ? 6 : 0) + (parameters.volume_constraint ? 1 : 0);
 }
 
 void SurfaceFlowStep::assemble(const FlowStepInput& in) {
@@ -272,6 +275,9 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
 FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   VESICLE_CHECK(input.phi && input.mu && input.u_old && input.w && input.tau > 0,
                 "surface flow step: incomplete input");
+  VESICLE_CHECK(!moving_ || !parameters_.volume_constraint || input.volume > 0,
+                "surface flow step: volume_constraint needs the target volume V^0 > 0, got "
+                    << input.volume);
   follow_topology();
   FlowStepResult result;
   auto start = Clock::now();
@@ -287,10 +293,22 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   if (moving_) {
     // Momentum and angular momentum of u^n held at their target: the multipliers are a uniform
     // force and a torque density (the rows of C^T are their test functions).
-    if (constrained) {
+    if (parameters_.conserve_momentum) {
       C = momentum_functionals(surface_->geometry());
       g.resize(6);
       g << input.momenta.linear, input.momenta.angular;
+    }
+    // Volume: int u^n . nu = (V^0 - V^{n-1}) / tau on the u rows, so that the multiplier is a
+    // normal force lambda nu in the momentum equation. The kinematic rows (Y.nu, s) =
+    // tau (u.nu, s) summed over the P2 basis (which sums to 1) give int Y^n . nu = tau int u^n . nu
+    // exactly, so this is dV/dX^{n-1} Y^n = V^0 - V^{n-1}: the volume of S^n up to the
+    // O(|Y|^2) remainder of the linearization, which enforce_volume removes.
+    if (parameters_.volume_constraint) {
+      const SurfaceGeometry& geometry = surface_->geometry();
+      C.conservativeResize(layout.field_size(kU), C.cols() + 1);
+      C.col(C.cols() - 1) = volume_variation(geometry);
+      g.conservativeResize(g.size() + 1);
+      g[g.size() - 1] = (input.volume - geometry.volume()) / input.tau;
     }
   } else {
     // Zero mean pressure: (p, 1) = 0.
@@ -311,13 +329,23 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   solver_->factorize(system);
   // The last solution is the initial guess of an iterative solver (direct solvers ignore it).
   VecX x = last_solution_;
-  const SolveStats stats = solver_->solve(constrained ? b : rhs_, x);
-  if (moving_ && constrained) {
-    const VecX lambda = x.tail(g.size());
+  SolveStats stats = solver_->solve(constrained ? b : rhs_, x);
+  if (moving_ && parameters_.volume_constraint) {
+    stats.iterations += enforce_volume(b.size() - 1, C.col(C.cols() - 1), input.volume, x);
+  }
+  if (moving_ && parameters_.conserve_momentum) {
+    const VecX lambda = x.segment(A.rows(), 6);
+    const VecX g_momenta = g.head(6);
     result.constraint_force = lambda.head<3>().norm();
     result.constraint_torque = lambda.tail<3>().norm();
     // The multipliers' force -C lambda does the work -lambda . C^T u^n = -lambda . g.
-    result.constraint_power = -lambda.dot(g);
+    result.constraint_power = -lambda.dot(g_momenta);
+  }
+  if (moving_ && parameters_.volume_constraint) {
+    // The border's force -C lambda_V is lambda nu with lambda = -lambda_V.
+    result.osmotic_pressure = -x[x.size() - 1];
+    const VecX u = x.segment(layout.offset(kU), layout.field_size(kU));
+    result.osmotic_power = result.osmotic_pressure * C.col(C.cols() - 1).dot(u);
   }
   last_solution_ = x;
   result.solve_seconds = seconds_since(start);
@@ -334,6 +362,40 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
     result.lambda = x.segment(layout.offset(kLambda), layout.field_size(kLambda));
   }
   return result;
+}
+
+int SurfaceFlowStep::enforce_volume(Index volume_row, const VecX& volume_variation_u, Real V0,
+                                    VecX& x) {
+  // The solutions for the volume row's value g_V + delta are x + delta d, d the response to a
+  // unit g_V (one more substitution with the factorization). V(X^{n-1} + Y) is a cubic in Y
+  // (geometry/enclosed_volume.hpp); the chord iteration with the slope int Y_d . nu at delta = 0
+  // finds the delta with V(X^{n-1} + Y + delta Y_d) = V^0, its rate the relative change of the
+  // slope over Y, O(|Y| |B|). So the volume of S^n is V^0 to round-off at every step, not only
+  // up to the O(|Y|^2) of the linearized constraint, and the equations of the step hold as they
+  // are with g_V + delta for the volume row (the drift of V^{n-1} stays 0).
+  const BlockLayout& layout = system_->layout;
+  VecX unit = VecX::Zero(x.size());
+  unit[volume_row] = 1;
+  // The last step's response is the initial guess of an iterative solver.
+  VecX& d = last_volume_response_;
+  const SolveStats stats = solver_->solve(unit, d);
+  const VecX Y = x.segment(layout.offset(kY), layout.field_size(kY));
+  const VecX Y_d = d.segment(layout.offset(kY), layout.field_size(kY));
+  const SurfaceGeometry& geometry = surface_->geometry();
+  // int Y_d . nu = tau int u_d . nu = tau (the kinematic rows, as in solve()).
+  const Real slope = volume_variation_u.dot(Y_d);
+  constexpr int max_iterations = 20;
+  Real delta = 0;
+  for (int it = 0;; ++it) {
+    const Real residual = volume_after(geometry, Y + delta * Y_d) - V0;
+    if (std::abs(residual) <= 1e-12 * std::abs(V0)) break;
+    VESICLE_CHECK(it < max_iterations,
+                  "surface flow step: the volume constraint did not converge in "
+                      << max_iterations << " corrections (V - V^0 = " << residual << ")");
+    delta -= residual / slope;
+  }
+  x += delta * d;
+  return stats.iterations;
 }
 
 namespace {

@@ -9,7 +9,9 @@
 // (a bordered system), so that they change only by the friction gamma as in the continuous
 // model: the discrete forces have a net force and torque of the size of the discretization
 // error (net_force_test.cpp), and with gamma = 0 nothing else keeps the vesicle from
-// accelerating and spinning as a whole (docs/model.md).
+// accelerating and spinning as a whole (docs/model.md). With parameters.volume_constraint the
+// enclosed volume of S^n is held at the input's target by one more multiplier, an osmotic
+// pressure lambda with the force lambda nu.
 #include <cstdint>
 #include <memory>
 
@@ -32,6 +34,9 @@ struct FlowStepInput {
   /// The momenta u^n must have when parameters.conserve_momentum is on (moving surface). A
   /// simulation passes its initial momenta times the friction decay so far (zero from rest).
   Momenta momenta{};
+  /// The enclosed volume V^0 that S^n = S^{n-1} + Y^n must have when
+  /// parameters.volume_constraint is on (a simulation passes its initial volume).
+  Real volume = 0;
 };
 
 /// Result of one flow step.
@@ -42,6 +47,9 @@ struct FlowStepResult {
   /// constraints (the net force and torque they apply), and the power -lambda . g of their
   /// forces on u^n (0 without the constraints)
   Real constraint_force = 0, constraint_torque = 0, constraint_power = 0;
+  /// volume_constraint: the multiplier lambda of the volume constraint, an osmotic pressure
+  /// (force lambda nu, outward for lambda > 0), and its power lambda int u^n . nu on S^{n-1}
+  Real osmotic_pressure = 0, osmotic_power = 0;
   int iterations = 0;
   Real relative_residual = 0;
   Real assembly_seconds = 0, solve_seconds = 0;
@@ -66,12 +74,14 @@ class SurfaceFlowStep {
 
   const BlockLayout& layout() const { return system_->layout; }
   /// Unknowns of the system solve() factorizes on `mesh`: 7 n_P2 + n_P1 (u, p, H, Y) on a
-  /// moving surface, plus 6 momentum multipliers with conserve_momentum, 4 n_P2 + n_P1 + 1 (u,
+  /// moving surface, plus 6 momentum multipliers with conserve_momentum and 1 volume multiplier
+  /// with volume_constraint, 4 n_P2 + n_P1 + 1 (u,
   /// p, lambda and the mean-pressure multiplier) on a stationary one.
   static Index system_size(const TriangleMesh& mesh, const ModelParameters& parameters);
   /// The constraint rows at the end of the matrix solve() factorizes that a solver may
-  /// eliminate (make_linear_solver's border): the six momentum constraints on a moving surface
-  /// with conserve_momentum, else 0 (the stationary surface's zero-mean pressure row borders a
+  /// eliminate (make_linear_solver's border): on a moving surface the six momentum constraints
+  /// with conserve_momentum, then the volume constraint with volume_constraint; else 0 (the
+  /// stationary surface's zero-mean pressure row borders a
   /// singular block, which must be factorized with it).
   static int eliminable_constraints(const ModelParameters& parameters);
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
@@ -89,6 +99,10 @@ class SurfaceFlowStep {
   };
   void follow_topology();
   void assemble(const FlowStepInput& input);
+  // Corrects the solution x of the bordered system so that V(X^{n-1} + Y^n) = V0 (its last
+  // row is the volume row; volume_variation_u its column on the u rows). Returns the
+  // iterations of the extra solve.
+  int enforce_volume(Index volume_row, const VecX& volume_variation_u, Real V0, VecX& x);
 
   const DiscreteSurface* surface_;
   ModelParameters parameters_;
@@ -101,6 +115,7 @@ class SurfaceFlowStep {
   std::unique_ptr<LinearSolver> solver_;
   // Of the system solved (augmented on a stationary surface) on this topology; empty at first.
   VecX last_solution_;
+  VecX last_volume_response_;  // of enforce_volume, likewise
 };
 
 /// Pre-relaxation of the initial P2 mesh (MODEL.md 3.3 "First step"): solves the curvature and

@@ -62,6 +62,7 @@ Checkpoint read_checkpoint(const fs::path& path) {
   s.n_gaussians = static_cast<int>(file.integer("n_gaussians"));
   const Eigen::MatrixXd m = file.reals("momenta", 6, 1);
   s.momenta = {m.col(0).head<3>(), m.col(0).tail<3>()};
+  s.volume = file.real("volume");
   c.controller.tau = file.real("controller_tau");
   c.controller.previous_tau = file.real("controller_previous_tau");
   c.controller.previous_dphi = file.reals("controller_previous_dphi", -1, 1);
@@ -138,6 +139,7 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   Eigen::MatrixXd momenta(6, 1);
   momenta << s.momenta.linear, s.momenta.angular;
   file.set_reals("momenta", momenta);
+  file.set_reals("volume", Eigen::MatrixXd::Constant(1, 1, s.volume));
   const TimeStepControllerState& c = controller.state();
   file.set_reals("controller_tau", Eigen::MatrixXd::Constant(1, 1, c.tau));
   file.set_reals("controller_previous_tau", Eigen::MatrixXd::Constant(1, 1, c.previous_tau));

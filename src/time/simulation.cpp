@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
 #include "geometry/nodal_normals.hpp"
+#include "mesh/ellipsoid.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/surface_folds.hpp"
@@ -18,6 +19,10 @@
 namespace vesicle {
 
 namespace {
+// volume_constraint refuses initial surfaces with 1 - v below this (v the reduced volume): the
+// nearer the sphere, the nearer the volume multiplier to the constant pressure mode.
+constexpr Real kMinimumSphereDistance = 1e-3;
+
 struct NamedField {
   const char* name;
   const VecX* values;
@@ -56,7 +61,7 @@ void Simulation::refresh_solvers() { make_solvers(); }
 
 SimulationState Simulation::state() const {
   return {surface_.geometry().nodes(), fields_, w_, t_, step_, diagnostics_, relaxation_iterations_,
-          n_gaussians_, momenta_};
+          n_gaussians_, momenta_, volume_};
 }
 
 void Simulation::restore(const SimulationState& state) {
@@ -75,6 +80,7 @@ void Simulation::restore(const SimulationState& state) {
   relaxation_iterations_ = state.relaxation_iterations;
   n_gaussians_ = state.n_gaussians;
   momenta_ = state.momenta;
+  volume_ = state.volume;
 }
 
 const StepDiagnostics& Simulation::initialize() {
@@ -113,6 +119,23 @@ const StepDiagnostics& Simulation::initialize() {
   fields_.p = VecX::Zero(surface_.mesh().n_vertices());
   w_ = fields_.u;  // Y^0 = 0
   momenta_ = momenta(geometry, fields_.u);
+  volume_ = geometry.volume();
+  if (par.surface_moves() && par.volume_constraint) {
+    // On a sphere the force lambda nu is the constant mode of the pressure term p H nu (H is
+    // constant): the bordered system is singular, and at fixed area and volume no shape change
+    // is possible anyway (tests/models/volume_constraint_test.cpp).
+    const Real v = reduced_volume(volume_, geometry.area());
+    VESICLE_CHECK(1.0 - v >= kMinimumSphereDistance,
+                  "volume_constraint: the initial surface has the reduced volume v = 6 sqrt(pi) "
+                  "V / A^(3/2) = "
+                      << v << ", within " << kMinimumSphereDistance
+                      << " of the sphere's 1; a sphere cannot change its shape at fixed area "
+                         "and volume, and its volume multiplier is the constant pressure: start "
+                         "from a shape with v < "
+                      << 1.0 - kMinimumSphereDistance
+                      << " (surface = \"ellipsoid\" with ellipsoid_reduced_volume, or a "
+                         "mesh_file)");
+  }
   has_state_ = true;
   diagnostics_ = StepDiagnostics{};
   diagnostics_.tau = settings_.tau;
@@ -154,13 +177,16 @@ const StepDiagnostics& Simulation::step(Real tau) {
   // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
   const Real decay = 1.0 / (1.0 + par.gamma * tau);
   const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
-  const FlowStepResult flow = flow_->solve({&next.phi, &next.mu, &fields_.u, &w_, tau, target});
+  const FlowStepResult flow =
+      flow_->solve({&next.phi, &next.mu, &fields_.u, &w_, tau, target, volume_});
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;
   d.constraint_force = flow.constraint_force;
   d.constraint_torque = flow.constraint_torque;
   d.constraint_power = flow.constraint_power;
+  d.osmotic_pressure = flow.osmotic_pressure;
+  d.osmotic_power = flow.osmotic_power;
   d.flow_assembly_s = flow.assembly_seconds;
   d.flow_solve_s = flow.solve_seconds;
   measure_dissipation(surface_.geometry(), next, par, d);

@@ -46,6 +46,9 @@ struct SimulationState {
   /// What conserve_momentum holds the momenta of u^n to: those of u^0 times the friction decay
   /// prod 1/(1 + gamma tau_k) (rigid_motion.hpp)
   Momenta momenta;
+  /// What volume_constraint holds the enclosed volume of S^n to: that of S^0 (after the
+  /// pre-relaxation)
+  Real volume = 0;
 };
 
 class Simulation {
@@ -106,6 +109,7 @@ class Simulation {
   int relaxation_iterations_ = 0;
   int n_gaussians_ = 0;
   Momenta momenta_;
+  Real volume_ = 0;
 };
 
 }  // namespace vesicle

@@ -14,12 +14,15 @@ ConfigSchema make_simulation_schema() {
   // clang-format off
   s.begin_group("surface");
   s.declare_choice ("surface",     "icosphere", {"icosphere", "ellipsoid", "torus", "file"},
-                    "initial surface: sphere of `radius`, ellipsoid `ellipsoid_a/b/c`, torus `torus_R/r`, or `mesh_file`");
+                    "initial surface: sphere of `radius`, ellipsoid `ellipsoid_a/b/c` (or of `ellipsoid_reduced_volume`), torus `torus_R/r`, or `mesh_file`");
   s.declare_integer("level",       4,    R::closed(0, 8),      "", "icosphere refinement level (20 * 4^level triangles), also for the ellipsoid; eps = 0.02 keeps the energy law from 4 on but needs 5 for the flow (docs/validation.md 4)");
   s.declare_real   ("radius",      1.0,  R::greater_than(0),   "1", "sphere radius (surface = icosphere)");
   s.declare_real   ("ellipsoid_a", 1.2,  R::greater_than(0),   "1", "ellipsoid semi-axis along x (surface = ellipsoid)");
   s.declare_real   ("ellipsoid_b", 1.0,  R::greater_than(0),   "1", "ellipsoid semi-axis along y (surface = ellipsoid)");
   s.declare_real   ("ellipsoid_c", 0.8,  R::greater_than(0),   "1", "ellipsoid semi-axis along z (surface = ellipsoid)");
+  s.declare_real   ("ellipsoid_reduced_volume", 0.0, R::closed(0, 1), "1", "0 = the semi-axes ellipsoid_a/b/c; else, replacing them, the spheroid of area 4 pi (the unit sphere's) with this reduced volume v = 6 sqrt(pi) V / A^(3/2), symmetric about the x axis (surface = ellipsoid)");
+  s.declare_choice ("ellipsoid_spheroid", "prolate", {"prolate", "oblate"},
+                    "shape of the spheroid of ellipsoid_reduced_volume: elongated (a > b = c) or flattened (a < b = c) along x, the axis of phi0 = tanh(alpha x_1)");
   s.declare_real   ("torus_R",     1.0,  R::greater_than(0),   "1", "torus major radius, centre to tube axis (surface = torus)");
   s.declare_real   ("torus_r",     0.4,  R::greater_than(0),   "1", "torus minor (tube) radius, < torus_R (surface = torus)");
   s.declare_integer("torus_n_major", 64, R::at_least(3),       "", "torus cells around the z axis (surface = torus)");
@@ -39,6 +42,8 @@ ConfigSchema make_simulation_schema() {
   s.declare_real   ("k2",          0.02, R::at_least(0),       "1", "bending stiffness of the phase phi = -1");
   s.declare_real   ("H0_1",        0.0,  R::any(),             "1", "spontaneous curvature of the phase phi = +1 (H = tr B: -2 on the unit sphere)");
   s.declare_real   ("H0_2",        0.0,  R::any(),             "1", "spontaneous curvature of the phase phi = -1");
+  s.declare_boolean("volume_constraint", false,
+                    "on a moving surface, hold the enclosed volume at its initial value by a Lagrange multiplier, an osmotic pressure lambda with the force lambda nu (docs/model.md), as for a vesicle in water; needs an initial reduced volume v < 0.999, since a sphere cannot deform at fixed area and volume; false = the paper's model, which keeps only the area");
 
   s.begin_group("initial condition");
   s.declare_choice ("initial_phase", "phi0", {"phi0", "phi1", "constant"},
@@ -92,6 +97,12 @@ ConfigSchema make_simulation_schema() {
     VESICLE_CHECK(c.get_real("torus_r") < c.get_real("torus_R"),
                   "torus_r must be smaller than torus_R: " << c.describe("torus_r") << ", "
                                                            << c.describe("torus_R"));
+  });
+  s.add_check("volume_constraint needs a moving surface", [](const Config& c) {
+    const std::string& model = c.get_string("model");
+    VESICLE_CHECK(!c.get_bool("volume_constraint") || model == "full" || model == "one_component",
+                  "volume_constraint needs a moving surface (model full or one_component): "
+                      << c.describe("volume_constraint") << ", " << c.describe("model"));
   });
   s.add_check("surface = file needs a mesh_file", [](const Config& c) {
     VESICLE_CHECK(c.get_string("surface") != "file" || !c.get_string("mesh_file").empty(),

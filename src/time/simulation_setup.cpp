@@ -15,6 +15,13 @@ SurfaceMeshData make_surface(const Config& c) {
   const int level = static_cast<int>(c.get_int("level"));
   if (kind == "icosphere") return make_icosphere(level, c.get_real("radius"));
   if (kind == "ellipsoid") {
+    const Real v = c.get_real("ellipsoid_reduced_volume");
+    if (v > 0) {
+      const Vec3 axes = spheroid_semi_axes(
+          v, c.get_string("ellipsoid_spheroid") == "oblate" ? SpheroidShape::oblate
+                                                             : SpheroidShape::prolate);
+      return make_ellipsoid(level, axes[0], axes[1], axes[2]);
+    }
     return make_ellipsoid(level, c.get_real("ellipsoid_a"), c.get_real("ellipsoid_b"),
                           c.get_real("ellipsoid_c"));
   }
@@ -58,6 +65,7 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
   m.H0 = {c.get_real("H0_1"), c.get_real("H0_2")};
   m.gl_normal_force = c.get_bool("gl_normal_force");
   m.conserve_momentum = c.get_bool("conserve_momentum");
+  m.volume_constraint = c.get_bool("volume_constraint");
   m.shape_operator = c.get_string("shape_operator") == "projected_normal"
                          ? ShapeOperatorMethod::projected_normal
                          : ShapeOperatorMethod::p2_map;

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "common/error.hpp"
+#include "mesh/ellipsoid.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "models/energies.hpp"
 #include "models/rigid_motion.hpp"
@@ -23,11 +24,12 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("E_rate_kinetic", d.E_rate_kinetic), f("E_rate_curvature", d.E_rate_curvature);
   f("E_rate_normal", d.E_rate_normal);
   f("E_rate_redistribution", d.E_rate_redistribution), f("max_redistribution", d.max_redistribution);
-  f("area", d.area), f("volume", d.volume);
+  f("area", d.area), f("volume", d.volume), f("reduced_volume", d.reduced_volume);
   f("phi_integral", d.phi_integral), f("div_u_l2", d.div_u_l2), f("u_normal_l2", d.u_normal_l2);
   f("momentum", d.momentum), f("angular_momentum", d.angular_momentum);
   f("constraint_force", d.constraint_force), f("constraint_torque", d.constraint_torque);
   f("constraint_power", d.constraint_power);
+  f("osmotic_pressure", d.osmotic_pressure), f("osmotic_power", d.osmotic_power);
   f("K_min", d.K_min), f("K_max", d.K_max), f("H_min", d.H_min), f("H_max", d.H_max);
   f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
   f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
@@ -79,6 +81,7 @@ void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
   d.E_total = d.E_K + d.E_GL + d.E_H;
   d.area = geometry.area();
   d.volume = geometry.volume();
+  d.reduced_volume = vesicle::reduced_volume(d.volume, d.area);
   d.phi_integral = integral(geometry, fields.phi);
   d.K_min = std::numeric_limits<Real>::infinity();
   d.K_max = -d.K_min;

@@ -31,6 +31,7 @@ struct StepDiagnostics {
   Real E_rate_normal = 0, E_rate_redistribution = 0;
   Real max_redistribution = 0;  ///< max over the nodes of |Y^n - tau (u^n . n) n|
   Real area = 0, volume = 0, phi_integral = 0;
+  Real reduced_volume = 0;   ///< v = 6 sqrt(pi) volume / area^(3/2) (1 for the sphere)
   Real div_u_l2 = 0;         ///< ||div_P u^n||_{L2(S^{n-1})}
   Real u_normal_l2 = 0;      ///< ||u^n . nu||_{L2(S^{n-1})}
   Real momentum = 0;         ///< |int u^n| on S^n
@@ -38,6 +39,9 @@ struct StepDiagnostics {
   /// conserve_momentum: the net force and torque of the momentum constraints of step n, and
   /// the power of their forces on u^n (FlowStepResult)
   Real constraint_force = 0, constraint_torque = 0, constraint_power = 0;
+  /// volume_constraint: the multiplier lambda of step n (an osmotic pressure, force lambda nu)
+  /// and its power lambda int u^n . nu on S^{n-1} (FlowStepResult)
+  Real osmotic_pressure = 0, osmotic_power = 0;
   Real K_min = 0, K_max = 0; ///< Gaussian curvature of B_h over the quadrature points
   Real H_min = 0, H_max = 0; ///< nodal values of the mean curvature unknown H_h
   Real trB_minus_H_l2 = 0;   ///< ||tr B_h - H_h||_{L2}

@@ -1,1 +1,1 @@
-vesicle_add_test(geometry_test LABEL quick SOURCES surface_geometry_test.cpp exact_geometry_test.cpp LIBS vesicle_geometry)
+vesicle_add_test(geometry_test LABEL quick SOURCES surface_geometry_test.cpp exact_geometry_test.cpp enclosed_volume_test.cpp LIBS vesicle_geometry)

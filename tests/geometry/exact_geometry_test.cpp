@@ -81,6 +81,22 @@ TEST(ExactGeometry, Ellipsoid) {
   EXPECT_GT(o.gauss_bonnet, 1.8);
 }
 
+// spheroid_semi_axes against Legendre's area formula (an independent closed form) and the P2
+// surface of make_ellipsoid: area 4 pi and the requested reduced volume.
+TEST(ExactGeometry, SpheroidOfGivenReducedVolume) {
+  for (const SpheroidShape shape : {SpheroidShape::prolate, SpheroidShape::oblate}) {
+    for (const Real v : {0.7, 0.9, 0.95, 0.999}) {
+      const Vec3 axes = spheroid_semi_axes(v, shape);
+      const ExactEllipsoid exact(axes[0], axes[1], axes[2]);
+      EXPECT_NEAR(exact.area(), four_pi, 1e-12) << v;
+      EXPECT_NEAR(reduced_volume(exact.volume(), exact.area()), v, 1e-12) << v;
+      const SurfaceMeshData d = make_ellipsoid(4, axes[0], axes[1], axes[2]);
+      const SurfaceGeometry geometry(d.mesh, d.nodes, triangle_quadrature(8));
+      EXPECT_NEAR(reduced_volume(geometry.volume(), geometry.area()), v, 1e-5) << v;
+    }
+  }
+}
+
 TEST(ExactGeometry, Torus) {
   const ExactTorus exact(1.0, 0.4);
   const Orders o = study("torus", [&](int level) {

@@ -54,5 +54,24 @@ TEST(Ellipsoid, RejectsBadInput) {
   EXPECT_THROW(make_ellipsoid(1, 1, 1, std::nan("")), Error);
 }
 
+TEST(Spheroid, ShapeAndTheSphere) {
+  const Vec3 prolate = spheroid_semi_axes(0.9, SpheroidShape::prolate);
+  const Vec3 oblate = spheroid_semi_axes(0.9, SpheroidShape::oblate);
+  EXPECT_GT(prolate[0], prolate[1]);
+  EXPECT_LT(oblate[0], oblate[1]);
+  EXPECT_EQ(prolate[1], prolate[2]);
+  EXPECT_EQ(oblate[1], oblate[2]);
+  EXPECT_EQ(spheroid_semi_axes(1.0, SpheroidShape::oblate), Vec3::Ones());
+  // The sphere's reduced volume is 1.
+  EXPECT_NEAR(reduced_volume(4.0 / 3.0 * std::numbers::pi, 4.0 * std::numbers::pi), 1.0, 1e-15);
+}
+
+TEST(Spheroid, RejectsReducedVolumesOutsideTheRange) {
+  EXPECT_THROW(spheroid_semi_axes(0.0, SpheroidShape::prolate), Error);
+  EXPECT_THROW(spheroid_semi_axes(1.01, SpheroidShape::prolate), Error);
+  EXPECT_THROW(spheroid_semi_axes(std::nan(""), SpheroidShape::oblate), Error);
+  EXPECT_THROW(spheroid_semi_axes(1e-5, SpheroidShape::prolate), Error);
+}
+
 }  // namespace
 }  // namespace vesicle

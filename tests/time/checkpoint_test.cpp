@@ -47,6 +47,8 @@ class CheckpointTest : public testing::TemporaryFolderTest {
     hooks.checkpoints = &checkpoints;
     return run_simulation(simulation, *output, stop, controller, hooks);
   }
+  // Runs 6 steps at once and 4 + 2 with a restart from the checkpoint file of step 4.
+  void expect_bitwise_restart(const SurfaceMeshData& surface, const SimulationSettings& s);
 };
 
 void expect_same_state(const SimulationState& a, const SimulationState& b) {
@@ -60,25 +62,27 @@ void expect_same_state(const SimulationState& a, const SimulationState& b) {
   EXPECT_TRUE(a.fields.H == b.fields.H);
   EXPECT_TRUE(a.fields.Y == b.fields.Y);
   EXPECT_TRUE(a.w == b.w);
+  EXPECT_EQ(a.volume, b.volume);
   EXPECT_EQ(a.diagnostics.E_total, b.diagnostics.E_total);
   EXPECT_EQ(a.diagnostics.energy_residual, b.diagnostics.energy_residual);
   EXPECT_EQ(a.diagnostics.K_min, b.diagnostics.K_min);
   EXPECT_EQ(a.diagnostics.flow_iterations, b.diagnostics.flow_iterations);
 }
 
-TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
+void CheckpointTest::expect_bitwise_restart(const SurfaceMeshData& surface,
+                                            const SimulationSettings& s) {
   const auto full = folder_ / "full", part = folder_ / "part";
-  Simulation a(make_icosphere(2), settings());
+  Simulation a(surface, s);
   TimeStepController ca(adaptive());
   EXPECT_EQ(run(a, ca, full, 6, true).reason, StopReason::max_steps);
 
-  Simulation b(make_icosphere(2), settings());
+  Simulation b(surface, s);
   TimeStepController cb(adaptive());
   run(b, cb, part, 4, true);
   ASSERT_EQ(list_checkpoints(part).size(), 2u);  // steps 4 and 2: the last two kept
   const Checkpoint c = read_checkpoint(list_checkpoints(part).front());
   EXPECT_EQ(c.state.step, 4);
-  Simulation restarted(make_icosphere(2), settings());
+  Simulation restarted(surface, s);
   check_checkpoint_mesh(c, restarted.surface().mesh(), part);
   restarted.restore(c.state);
   TimeStepController cr(adaptive());
@@ -107,6 +111,18 @@ TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
             strip_times(testing::read_file(part / "diagnostics.csv")));
   EXPECT_EQ(testing::read_file(full / "fields_000006.vtu"),
             testing::read_file(part / "fields_000006.vtu"));
+}
+
+TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
+  expect_bitwise_restart(make_icosphere(2), settings());
+}
+
+// The target volume V^0 is part of the state: it comes from the checkpoint, not from S^4.
+TEST_F(CheckpointTest, RestartWithTheVolumeConstraintIsBitwiseTheUninterruptedRun) {
+  SimulationSettings s = settings();
+  s.model.volume_constraint = true;
+  const Vec3 axes = spheroid_semi_axes(0.95, SpheroidShape::oblate);
+  expect_bitwise_restart(make_ellipsoid(2, axes[0], axes[1], axes[2]), s);
 }
 
 // A run stopped between output steps writes the stop's snapshot; a restart from the stop's

@@ -2,6 +2,9 @@
 // Shared set-ups of the time-stepping tests: small surfaces and parameters for which the
 // interface is resolved on coarse icospheres (MODEL.md 3.3 "Resolution"), and a helper that
 // runs a Simulation and keeps every step's diagnostics.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -69,6 +72,53 @@ inline Real relative_energy_residual(const std::vector<StepDiagnostics>& d, Real
     D += d[n].dissipation;
   }
   return r / D;
+}
+
+/// The spheroid of reduced volume v (spheroid_semi_axes) on an icosphere of this level.
+inline SurfaceMeshData spheroid(Real v, SpheroidShape shape, int level) {
+  const Vec3 axes = spheroid_semi_axes(v, shape);
+  return make_ellipsoid(level, axes[0], axes[1], axes[2]);
+}
+
+/// Of a run with or without volume_constraint.
+struct Drifts {
+  Real volume = 0, area = 0;  // max over the steps of |X^n - X^0| / X^0
+  Real energy_residual = 0;   // mean |r^n| / mean D^n after the transient
+  Real osmotic_power = 0;     // max |lambda int u . nu| / D^n
+};
+
+inline Drifts volume_drifts(const std::vector<StepDiagnostics>& d, Real judge_from) {
+  Drifts r;
+  for (const StepDiagnostics& s : d) {
+    r.volume = std::max(r.volume, std::abs(s.volume - d[0].volume) / d[0].volume);
+    r.area = std::max(r.area, std::abs(s.area - d[0].area) / d[0].area);
+    if (s.step > 0) r.osmotic_power = std::max(r.osmotic_power, std::abs(s.osmotic_power) / s.dissipation);
+  }
+  r.energy_residual = relative_energy_residual(d, judge_from);
+  return r;
+}
+
+/// Runs `steps` steps of `settings` without and with volume_constraint: the volume is held to
+/// 1e-10 relative (and changes without), the area changes and the energy residual r^n after
+/// judge_from agree within 20 %.
+inline void expect_volume_constraint_holds(SurfaceMeshData surface, SimulationSettings settings, int steps,
+                             Real judge_from) {
+  Drifts result[2];
+  for (const bool constrained : {false, true}) {
+    settings.model.volume_constraint = constrained;
+    result[constrained] = volume_drifts(run_steps(surface, settings, steps), judge_from);
+    std::printf("volume_constraint %d: max relative change of the volume %.2e, of the area "
+                "%.3e; mean |r^n| / mean D^n %.4f; max |osmotic power| / D^n %.2e\n",
+                constrained, result[constrained].volume, result[constrained].area,
+                result[constrained].energy_residual, result[constrained].osmotic_power);
+  }
+  const Drifts& with = result[1];
+  const Drifts& without = result[0];
+  EXPECT_LT(with.volume, 1e-10);
+  EXPECT_GT(without.volume, 1e-6);  // there is something to hold
+  EXPECT_LT(std::abs(with.area - without.area), 0.2 * without.area);
+  EXPECT_LT(std::abs(with.energy_residual - without.energy_residual),
+            0.2 * without.energy_residual + 0.01);
 }
 
 // The energy-law runs: t in [0, 0.2], r^n judged over t in (0.1, 0.2], after the initial
