@@ -75,14 +75,14 @@ class SurfaceFlowStep {
   const BlockLayout& layout() const { return system_->layout; }
   /// Unknowns of the system solve() factorizes on `mesh`: 7 n_P2 + n_P1 (u, p, H, Y) on a
   /// moving surface, plus 6 momentum multipliers with conserve_momentum and 1 volume multiplier
-  /// with volume_constraint, 4 n_P2 + n_P1 + 1 (u,
-  /// p, lambda and the mean-pressure multiplier) on a stationary one.
+  /// with volume_constraint, 4 n_P2 + n_P1 + 1 (u, p, lambda and the mean-pressure multiplier)
+  /// on a stationary one.
   static Index system_size(const TriangleMesh& mesh, const ModelParameters& parameters);
   /// The constraint rows at the end of the matrix solve() factorizes that a solver may
   /// eliminate (make_linear_solver's border): on a moving surface the six momentum constraints
   /// with conserve_momentum, then the volume constraint with volume_constraint; else 0 (the
-  /// stationary surface's zero-mean pressure row borders a
-  /// singular block, which must be factorized with it).
+  /// stationary surface's zero-mean pressure row borders a singular block, which must be
+  /// factorized with it).
   static int eliminable_constraints(const ModelParameters& parameters);
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
   const SparseMatrix& matrix() const { return system_->matrix.matrix(); }

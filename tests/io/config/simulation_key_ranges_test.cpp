@@ -29,7 +29,8 @@ struct RangeCase {
 // Why each range: sizes, widths, rates and step counts are positive or non-negative; stiffness,
 // tension and friction are non-negative (zero switches the term off); the critical curvature K0
 // is negative (a sphere has K > 0, the stop rule looks for a pinch-off, K -> -infinity); an
-// angle limit lies between 0 and 60 degrees (the equilateral triangle).
+// angle limit lies between 0 and 60 degrees (the equilateral triangle); a reduced volume
+// between 0 (off) and 1 (the sphere).
 const std::vector<RangeCase>& range_cases() {
   static const std::vector<RangeCase> cases = {
       {"level", "-1", "in [0, 8]", "0"},
@@ -38,6 +39,8 @@ const std::vector<RangeCase>& range_cases() {
       {"ellipsoid_a", "0", "> 0", "1e-9"},
       {"ellipsoid_b", "-1", "> 0", "1e-9"},
       {"ellipsoid_c", "0", "> 0", "1e-9"},
+      {"ellipsoid_reduced_volume", "-0.1", "in [0, 1]", "0"},
+      {"ellipsoid_reduced_volume", "1.1", "in [0, 1]", "1"},
       {"torus_R", "0", "> 0", "1e-9"},
       {"torus_r", "0", "> 0", "1e-9"},
       {"torus_n_major", "2", ">= 3", "3"},
