@@ -204,13 +204,14 @@ MeshChange NewestVertexBisection::refine(const std::vector<Index>& marked) {
   return change;
 }
 
-MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked) {
+MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked, int min_generation) {
   std::vector<bool> is_marked = marked_leaves(marked, "coarsen");
   const TriangleMesh old = mesh_;
   const Index old_n_vertices = n_vertices_;
 
   // Merge, pass by pass, the two parents around a vertex m whose whole fan is their four marked
-  // children (m their newest vertex); a merged parent is marked for the next pass.
+  // children (m their newest vertex); a merged parent above min_generation is marked for the next
+  // pass.
   std::vector<bool> removed(old_n_vertices, false);
   std::unordered_map<std::uint64_t, Index> restored;  // restored edge -> its old midpoint vertex
   for (bool merged = true; merged;) {
@@ -233,7 +234,7 @@ MeshChange NewestVertexBisection::coarsen(const std::vector<Index>& marked) {
         for (Index c : elements_[p].children) elements_[c].alive = false;
         elements_[p].children = {-1, -1};
         elements_[p].bisected = false;
-        is_marked[p] = true;
+        is_marked[p] = elements_[p].generation > min_generation;
       }
       const Element& p = elements_[parents[m][0]];
       midpoints_.erase(edge_key(p.v[1], p.v[2]));

@@ -42,8 +42,9 @@ class NewestVertexBisection {
   /// vesicle::Error for an index outside [0, mesh().n_triangles()).
   MeshChange refine(const std::vector<Index>& marked);
   /// Undoes bisections whose four children are all marked (and, repeatedly, those whose children
-  /// have all become marked parents), never below the base mesh. Throws like refine().
-  MeshChange coarsen(const std::vector<Index>& marked);
+  /// have all become marked parents of a generation above min_generation), never below the base
+  /// mesh. Throws like refine().
+  MeshChange coarsen(const std::vector<Index>& marked, int min_generation = 0);
   /// Swaps edges of mesh() as vesicle::swap_edges does (same checks and node origins; vertices:
   /// the current vertex positions). The new pair of each swap becomes a pair of roots of the
   /// forest, sharing the new edge as their refinement edge: the ancestors of the old pair can no

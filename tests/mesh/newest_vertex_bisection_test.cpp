@@ -122,6 +122,23 @@ TEST(NewestVertexBisection, CoarseningEverythingGivesBackTheBaseMeshBitwise) {
   EXPECT_EQ(bisection.mesh().triangles(), data.mesh.triangles());
 }
 
+// Everything bisected four times and all marked: coarsening cascades to the base mesh, unless
+// merged parents at min_generation stop it there (the mesh of everything bisected twice).
+TEST(NewestVertexBisection, CoarseningStopsAtTheMinimumGeneration) {
+  const SurfaceMeshData data = make_icosphere(1);
+  NewestVertexBisection bisection(data.mesh, data.nodes);
+  for (int step = 0; step < 4; ++step) bisection.refine(all_triangles(bisection.mesh()));
+  ASSERT_EQ(bisection.mesh().n_triangles(), 16 * data.mesh.n_triangles());
+  NewestVertexBisection cascade = bisection;
+  cascade.coarsen(all_triangles(cascade.mesh()));
+  EXPECT_EQ(cascade.mesh().triangles(), data.mesh.triangles());
+  bisection.coarsen(all_triangles(bisection.mesh()), 2);
+  EXPECT_EQ(bisection.mesh().n_triangles(), 4 * data.mesh.n_triangles());
+  for (Index t = 0; t < bisection.mesh().n_triangles(); ++t) {
+    ASSERT_EQ(bisection.generation(t), 2);
+  }
+}
+
 TEST(NewestVertexBisection, CoarseningOnlyWhereAllChildrenAreMarked) {
   const SurfaceMeshData data = make_icosphere(1);
   NewestVertexBisection bisection(data.mesh, data.nodes);
