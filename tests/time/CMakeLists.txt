@@ -4,5 +4,5 @@ vesicle_add_test(time_test LABEL quick
   LIBS vesicle_time)
 # Level-3 refinement runs and the level-4 default example: minutes.
 vesicle_add_test(time_validation_test LABEL validation
-  SOURCES default_run_validation_test.cpp refinement_validation_test.cpp
+  SOURCES default_run_validation_test.cpp refinement_validation_test.cpp modification_jolt_test.cpp
   LIBS vesicle_time)
