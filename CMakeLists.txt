@@ -53,16 +53,17 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 add_library(SuiteSparse::UMFPACK UNKNOWN IMPORTED)
 set_target_properties(SuiteSparse::UMFPACK PROPERTIES IMPORTED_LOCATION ${UMFPACK_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${UMFPACK_INCLUDE_DIR})
-# MUMPS 5 sequential (Debian libmumps-seq-dev: libdmumps_seq and its fake-MPI companions), no
-# CMake files either.
+# MUMPS 5 sequential (Debian libmumps-seq-dev: libdmumps_seq and libsmumps_seq, double and single
+# precision, and their fake-MPI companions), no CMake files either.
 find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
 find_library(MUMPS_DMUMPS_LIBRARY dmumps_seq REQUIRED)
+find_library(MUMPS_SMUMPS_LIBRARY smumps_seq REQUIRED)
 find_library(MUMPS_COMMON_LIBRARY mumps_common_seq REQUIRED)
 find_library(MUMPS_PORD_LIBRARY pord_seq REQUIRED)
 find_library(MUMPS_MPISEQ_LIBRARY mpiseq_seq REQUIRED)
-add_library(MUMPS::dmumps_seq INTERFACE IMPORTED)
-set_target_properties(MUMPS::dmumps_seq PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${MUMPS_INCLUDE_DIR}
-                      INTERFACE_LINK_LIBRARIES "${MUMPS_DMUMPS_LIBRARY};${MUMPS_COMMON_LIBRARY};${MUMPS_PORD_LIBRARY};${MUMPS_MPISEQ_LIBRARY}")
+add_library(MUMPS::mumps_seq INTERFACE IMPORTED)
+set_target_properties(MUMPS::mumps_seq PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${MUMPS_INCLUDE_DIR}
+                      INTERFACE_LINK_LIBRARIES "${MUMPS_DMUMPS_LIBRARY};${MUMPS_SMUMPS_LIBRARY};${MUMPS_COMMON_LIBRARY};${MUMPS_PORD_LIBRARY};${MUMPS_MPISEQ_LIBRARY}")
 
 include(GNUInstallDirs)
 configure_file(src/common/version.hpp.in ${PROJECT_BINARY_DIR}/generated/common/version.hpp @ONLY)

@@ -10,7 +10,7 @@ find_library(METIS_LIBRARY metis)
 # Direct factorization of the flow and Cahn-Hilliard step systems, levels 2 to 4.
 add_executable(flow_system_benchmark flow_system_benchmark.cpp)
 target_include_directories(flow_system_benchmark PRIVATE ${KLU_INCLUDE_DIR})
-target_link_libraries(flow_system_benchmark PRIVATE vesicle_models MUMPS::dmumps_seq
+target_link_libraries(flow_system_benchmark PRIVATE vesicle_models MUMPS::mumps_seq
                       SuiteSparse::UMFPACK ${KLU_LIBRARY} benchmark::benchmark)
 if(METIS_INCLUDE_DIR AND METIS_LIBRARY)
   target_include_directories(flow_system_benchmark PRIVATE ${METIS_INCLUDE_DIR})

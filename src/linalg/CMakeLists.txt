@@ -16,4 +16,4 @@ add_library(vesicle_linalg STATIC
 # CHOLMOD: SuiteSparse 5 has no CMake files either; its header sits beside umfpack.h.
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_link_libraries(vesicle_linalg PUBLIC vesicle_common SuiteSparse::UMFPACK
-                      MUMPS::dmumps_seq ${CHOLMOD_LIBRARY})
+                      MUMPS::mumps_seq ${CHOLMOD_LIBRARY})

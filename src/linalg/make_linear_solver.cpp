@@ -11,22 +11,28 @@
 namespace vesicle {
 
 std::vector<std::string> linear_solver_names() {
-  return {"umfpack",      "sparselu",       "mumps",  "lagged_umfpack", "lagged_sparselu",
-          "lagged_mumps", "cholmod"};
+  return {"umfpack",      "sparselu", "mumps",  "lagged_umfpack", "lagged_sparselu",
+          "lagged_mumps", "lagged_mumps_single", "cholmod"};
 }
 
 namespace {
 
-template <class Direct>
-std::unique_ptr<LinearSolver> direct_solver(int border) {
-  if (border > 0) return std::make_unique<BorderedSolver>(std::make_shared<Direct>(), border);
-  return std::make_unique<Direct>();
+template <class Direct, class... Args>
+std::unique_ptr<LinearSolver> direct_solver(int border, Args... args) {
+  if (border > 0) {
+    return std::make_unique<BorderedSolver>(std::make_shared<Direct>(args...), border);
+  }
+  return std::make_unique<Direct>(args...);
 }
 
 std::unique_ptr<LinearSolver> direct_solver(const std::string& name, int border) {
   if (name == "umfpack") return direct_solver<UmfpackSolver>(border);
   if (name == "sparselu") return direct_solver<SparseLuSolver>(border);
   if (name == "mumps") return direct_solver<MumpsSolver>(border);
+  if (name == "mumps_single") {
+    return direct_solver<MumpsSolver>(border, MumpsSolver::Ordering::pord,
+                                      MumpsSolver::Precision::single);
+  }
   if (name == "cholmod") return direct_solver<CholmodSolver>(border);
   return nullptr;
 }
@@ -37,7 +43,11 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int bo
   VESICLE_CHECK(border >= 0, "make_linear_solver: border must be >= 0, got " << border);
   const std::string lagged = "lagged_";
   const bool is_lagged = name.rfind(lagged, 0) == 0 && name != "lagged_cholmod";
-  if (auto direct = direct_solver(is_lagged ? name.substr(lagged.size()) : name, border)) {
+  const std::string direct_name = is_lagged ? name.substr(lagged.size()) : name;
+  // Single-precision factors are a preconditioner, not a direct solver.
+  if (auto direct = is_lagged || direct_name != "mumps_single"
+                        ? direct_solver(direct_name, border)
+                        : nullptr) {
     if (!is_lagged) return direct;
     return std::make_unique<LaggedFactorizationSolver>(
         std::shared_ptr<LinearSolver>(std::move(direct)));

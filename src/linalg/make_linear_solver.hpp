@@ -11,7 +11,7 @@ namespace vesicle {
 /// The names make_linear_solver accepts: "umfpack" (UmfpackSolver), "sparselu" (SparseLuSolver),
 /// "mumps" (MumpsSolver), "lagged_umfpack", "lagged_sparselu", "lagged_mumps"
 /// (LaggedFactorizationSolver: GMRES preconditioned by an earlier factorization of that direct
-/// solver).
+/// solver), "lagged_mumps_single" (the same with single-precision MUMPS factors), "cholmod".
 std::vector<std::string> linear_solver_names();
 
 /// A new, unanalyzed solver. With border = k > 0 it is meant for bordered matrices with k

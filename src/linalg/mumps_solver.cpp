@@ -1,7 +1,9 @@
 #include "linalg/mumps_solver.hpp"
 
 #include <dmumps_c.h>
+#include <smumps_c.h>
 
+#include <type_traits>
 #include <vector>
 
 #include "common/error.hpp"
@@ -37,69 +39,168 @@ bool is_workspace_error(int infog1) {
          infog1 == -20;
 }
 
+/// The MUMPS instance of one arithmetic: the structure and entry point of dmumps (double) or
+/// smumps (single).
+template <class Scalar>
+struct Arithmetic;
+template <>
+struct Arithmetic<double> {
+  using Struc = DMUMPS_STRUC_C;
+  static void call(Struc* id) { dmumps_c(id); }
+};
+template <>
+struct Arithmetic<float> {
+  using Struc = SMUMPS_STRUC_C;
+  static void call(Struc* id) { smumps_c(id); }
+};
+
 }  // namespace
 
-struct MumpsSolver::Impl {
-  DMUMPS_STRUC_C id{};
-  bool initialized = false;
-  Ordering ordering;
-  std::vector<MUMPS_INT> irn, jcn;  // 1-based coordinates of the analyzed pattern
+/// The precision-independent interface of the MUMPS instance (see Instance below).
+class MumpsInstance {
+ public:
+  virtual ~MumpsInstance() = default;
+  /// A fresh instance for the n unknowns of A, then the analysis of the pattern irn, jcn; the
+  /// values of A feed the scaling and maximum-transversal preprocessing.
+  virtual void analyze(const SparseMatrix& A) = 0;
+  virtual void factorize(const SparseMatrix& A) = 0;
+  virtual void retry_factorization_with_more_workspace() = 0;
+  /// x = b overwritten with A^{-1} b.
+  virtual void solve(VecX& x) = 0;
+  virtual int infog(int i) const = 0;  ///< INFOG(i), 1-based like the users' guide
+  virtual bool initialized() const = 0;
 
-  explicit Impl(Ordering o) : ordering(o) {}
-  ~Impl() { end(); }
+  std::vector<MUMPS_INT> irn, jcn;  // 1-based coordinates of the analyzed pattern
+};
+
+namespace {
+
+template <class Scalar>
+class Instance final : public MumpsInstance {
+ public:
+  explicit Instance(MumpsSolver::Ordering ordering) : ordering_(ordering) {}
+  ~Instance() override { end(); }
+
+  void analyze(const SparseMatrix& A) override {
+    const Index n = static_cast<Index>(A.rows());
+    init(n);
+    id_.n = n;
+    id_.nnz = static_cast<MUMPS_INT8>(irn.size());
+    id_.irn = const_cast<MUMPS_INT*>(irn.data());  // MUMPS only reads them
+    id_.jcn = const_cast<MUMPS_INT*>(jcn.data());
+    id_.a = values(A);
+    call(kJobAnalyze);
+  }
+  void factorize(const SparseMatrix& A) override {
+    id_.a = values(A);  // the pattern is the analyzed one
+    call(kJobFactorize);
+  }
+  void retry_factorization_with_more_workspace() override {
+    id_.icntl[13] *= 2;  // ICNTL(14): percentage increase of the estimated workspace
+    call(kJobFactorize);
+  }
+  void solve(VecX& x) override {
+    Scalar* rhs = nullptr;
+    if constexpr (std::is_same_v<Scalar, double>) {
+      rhs = x.data();
+    } else {
+      rhs_ = x.cast<float>();
+      rhs = rhs_.data();
+    }
+    id_.rhs = rhs;
+    id_.nrhs = 1;
+    id_.lrhs = static_cast<MUMPS_INT>(x.size());
+    call(kJobSolve);
+    id_.rhs = nullptr;
+    if constexpr (!std::is_same_v<Scalar, double>) x = rhs_.template cast<double>();
+  }
+  int infog(int i) const override { return id_.infog[i - 1]; }
+  bool initialized() const override { return initialized_; }
+
+ private:
+  using Struc = typename Arithmetic<Scalar>::Struc;
 
   void call(MUMPS_INT job) {
-    id.job = job;
-    dmumps_c(&id);
+    id_.job = job;
+    Arithmetic<Scalar>::call(&id_);
   }
   void end() {
-    if (!initialized) return;
+    if (!initialized_) return;
     call(kJobEnd);
-    initialized = false;
+    initialized_ = false;
   }
   /// A fresh instance: JOB = -1 resets every control parameter, so set ours afterwards.
   void init(Index n) {
     end();
-    id = DMUMPS_STRUC_C{};
-    id.par = 1;  // the host takes part in the work
-    id.sym = 0;  // unsymmetric
-    id.comm_fortran = kUseCommWorld;
+    id_ = Struc{};
+    id_.par = 1;  // the host takes part in the work
+    id_.sym = 0;  // unsymmetric
+    id_.comm_fortran = kUseCommWorld;
     call(kJobInit);
-    VESICLE_CHECK(id.infog[0] >= 0, "mumps: initialization failed: INFOG(1) = " << id.infog[0]);
-    initialized = true;
-    id.icntl[0] = -1;  // ICNTL(1..4): no error, diagnostic or statistics output
-    id.icntl[1] = -1;
-    id.icntl[2] = -1;
-    id.icntl[3] = 0;
-    const Ordering used = ordering == Ordering::pord && n < kMinPordSize ? Ordering::amf : ordering;
-    id.icntl[6] = static_cast<MUMPS_INT>(used);  // ICNTL(7)
+    VESICLE_CHECK(id_.infog[0] >= 0, "mumps: initialization failed: INFOG(1) = " << id_.infog[0]);
+    initialized_ = true;
+    id_.icntl[0] = -1;  // ICNTL(1..4): no error, diagnostic or statistics output
+    id_.icntl[1] = -1;
+    id_.icntl[2] = -1;
+    id_.icntl[3] = 0;
+    using Ordering = MumpsSolver::Ordering;
+    const Ordering used =
+        ordering_ == Ordering::pord && n < kMinPordSize ? Ordering::amf : ordering_;
+    id_.icntl[6] = static_cast<MUMPS_INT>(used);  // ICNTL(7)
     // ICNTL(24) = 1: count the pivots below the null-pivot threshold (CNTL(3) = 0: MUMPS's
     // machine-precision default) instead of factorizing through them. Without it a singular
     // matrix is caught only if a pivot comes out exactly zero, which after scaling it rarely does.
-    id.icntl[23] = 1;
+    id_.icntl[23] = 1;
   }
-  int infog1() const { return id.infog[0]; }
-  int infog2() const { return id.infog[1]; }
+  /// The values of A in this arithmetic: A's own array for double, a rounded copy for single.
+  Scalar* values(const SparseMatrix& A) {
+    if constexpr (std::is_same_v<Scalar, double>) {
+      return const_cast<double*>(A.valuePtr());  // MUMPS only reads A
+    } else {
+      a_.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
+      return a_.data();
+    }
+  }
+
+  Struc id_{};
+  bool initialized_ = false;
+  MumpsSolver::Ordering ordering_;
+  std::vector<Scalar> a_;                          // single: the rounded values
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> rhs_;   // single: the rounded right-hand side
 };
 
-MumpsSolver::MumpsSolver(Ordering ordering) : impl_(std::make_unique<Impl>(ordering)) {}
+std::unique_ptr<MumpsInstance> make_instance(MumpsSolver::Ordering ordering,
+                                                 MumpsSolver::Precision precision) {
+  if (precision == MumpsSolver::Precision::single) {
+    return std::make_unique<Instance<float>>(ordering);
+  }
+  return std::make_unique<Instance<double>>(ordering);
+}
+
+}  // namespace
+
+MumpsSolver::MumpsSolver(Ordering ordering, Precision precision)
+    : precision_(precision), instance_(make_instance(ordering, precision)) {}
 MumpsSolver::~MumpsSolver() = default;
 
+std::string MumpsSolver::name() const {
+  return precision_ == Precision::single ? "mumps_single" : "mumps";
+}
+
 double MumpsSolver::factorization_megabytes() const {
-  return impl_->initialized && is_factorized() ? impl_->id.infog[17] : 0.0;
+  return instance_->initialized() && is_factorized() ? instance_->infog(18) : 0.0;
 }
 
 double MumpsSolver::factor_entries() const {
-  if (!impl_->initialized || !is_factorized()) return 0.0;
-  const MUMPS_INT entries = impl_->id.infog[28];  // negative: in millions
+  if (!instance_->initialized() || !is_factorized()) return 0.0;
+  const MUMPS_INT entries = instance_->infog(29);  // negative: in millions
   return entries >= 0 ? static_cast<double>(entries) : -1e6 * static_cast<double>(entries);
 }
 
 void MumpsSolver::analyze_pattern() {
   const SparseMatrix& A = matrix();
-  Impl& m = *impl_;
+  MumpsInstance& m = *instance_;
   const Index n = static_cast<Index>(A.rows());
-  m.init(n);
   m.irn.resize(static_cast<std::size_t>(A.nonZeros()));
   m.jcn.resize(m.irn.size());
   for (Index j = 0; j < n; ++j) {
@@ -108,50 +209,37 @@ void MumpsSolver::analyze_pattern() {
       m.jcn[k] = j + 1;
     }
   }
-  m.id.n = n;
-  m.id.nnz = A.nonZeros();
-  m.id.irn = m.irn.data();
-  m.id.jcn = m.jcn.data();
-  // The analysis uses the values for the maximum-transversal and scaling preprocessing.
-  m.id.a = const_cast<double*>(A.valuePtr());  // MUMPS only reads A
-  m.call(kJobAnalyze);
-  VESICLE_CHECK(m.infog1() >= 0, name() << ": analysis of the " << n << " x " << n << " matrix ("
+  m.analyze(A);
+  VESICLE_CHECK(m.infog(1) >= 0, name() << ": analysis of the " << n << " x " << n << " matrix ("
                                         << A.nonZeros() << " nonzeros) failed: INFOG(1) = "
-                                        << m.infog1() << ", INFOG(2) = " << m.infog2() << ": "
-                                        << mumps_error_meaning(m.infog1()));
+                                        << m.infog(1) << ", INFOG(2) = " << m.infog(2) << ": "
+                                        << mumps_error_meaning(m.infog(1)));
 }
 
 void MumpsSolver::factorize_values() {
   const SparseMatrix& A = matrix();
-  Impl& m = *impl_;
-  m.id.a = const_cast<double*>(A.valuePtr());  // the pattern is the analyzed one
-  m.call(kJobFactorize);
-  for (int retry = 0; retry < kMaxWorkspaceRetries && is_workspace_error(m.infog1()); ++retry) {
-    m.id.icntl[13] *= 2;  // ICNTL(14): percentage increase of the estimated workspace
-    m.call(kJobFactorize);
+  MumpsInstance& m = *instance_;
+  m.factorize(A);
+  for (int retry = 0; retry < kMaxWorkspaceRetries && is_workspace_error(m.infog(1)); ++retry) {
+    m.retry_factorization_with_more_workspace();
   }
-  VESICLE_CHECK(m.infog1() >= 0, name() << ": numeric factorization of the " << A.rows() << " x "
+  VESICLE_CHECK(m.infog(1) >= 0, name() << ": numeric factorization of the " << A.rows() << " x "
                                         << A.cols() << " matrix failed: INFOG(1) = "
-                                        << m.infog1() << ", INFOG(2) = " << m.infog2() << ": "
-                                        << mumps_error_meaning(m.infog1()));
-  VESICLE_CHECK(m.id.infog[27] == 0, name() << ": numeric factorization of the " << A.rows()
-                                            << " x " << A.cols() << " matrix found "
-                                            << m.id.infog[27]
-                                            << " null pivots (INFOG(28)): the matrix is "
-                                               "numerically singular");
+                                        << m.infog(1) << ", INFOG(2) = " << m.infog(2) << ": "
+                                        << mumps_error_meaning(m.infog(1)));
+  VESICLE_CHECK(m.infog(28) == 0, name() << ": numeric factorization of the " << A.rows()
+                                         << " x " << A.cols() << " matrix found " << m.infog(28)
+                                         << " null pivots (INFOG(28)): the matrix is "
+                                            "numerically singular");
 }
 
 void MumpsSolver::solve_factorized(const VecX& b, VecX& x, bool /*for_preconditioner*/) {
-  Impl& m = *impl_;
+  MumpsInstance& m = *instance_;
   x = b;  // MUMPS overwrites the right-hand side with the solution
-  m.id.rhs = x.data();
-  m.id.nrhs = 1;
-  m.id.lrhs = static_cast<MUMPS_INT>(x.size());
-  m.call(kJobSolve);
-  m.id.rhs = nullptr;
-  VESICLE_CHECK(m.infog1() >= 0, name() << ": solve failed: INFOG(1) = " << m.infog1()
-                                        << ", INFOG(2) = " << m.infog2() << ": "
-                                        << mumps_error_meaning(m.infog1()));
+  m.solve(x);
+  VESICLE_CHECK(m.infog(1) >= 0, name() << ": solve failed: INFOG(1) = " << m.infog(1)
+                                        << ", INFOG(2) = " << m.infog(2) << ": "
+                                        << mumps_error_meaning(m.infog(1)));
 }
 
 }  // namespace vesicle

@@ -11,7 +11,10 @@
 
 namespace vesicle {
 
+class MumpsInstance;  // the MUMPS library instance of one arithmetic (mumps_solver.cpp)
+
 /// \note Single-threaded: the sequential MUMPS library calls the serial OpenBLAS.
+/// \note Double precision (dmumps) by default; single precision (smumps) as a preconditioner.
 /// \note MUMPS reads the matrix in coordinate form: analysis keeps 1-based row and column index
 /// arrays (8 bytes per nonzero) besides the compressed copy DirectSolver owns; the values are
 /// read from that copy, so the caller may reassemble or free its matrix after factorize().
@@ -39,11 +42,19 @@ class MumpsSolver final : public DirectSolver {
     automatic = 7  ///< MUMPS's choice: SCOTCH for our systems from 18k unknowns on
   };
 
+  /// The arithmetic of the factors. `single` (smumps) rounds the matrix and each right-hand side
+  /// to float: half the memory and about half the time of factorization and substitution, with
+  /// solutions accurate to about 1e-7 times the condition number: a preconditioner (under
+  /// GMRES, which computes the residual in double), not a direct solver.
+  enum class Precision { double_precision, single };
+
   /// The default, PORD, factorizes the flow system as fast as SCOTCH (and 1.7x faster than
   /// AMF, 5x faster than AMD) at a third of SCOTCH's analysis time.
-  explicit MumpsSolver(Ordering ordering = Ordering::pord);
+  explicit MumpsSolver(Ordering ordering = Ordering::pord,
+                       Precision precision = Precision::double_precision);
   ~MumpsSolver() override;
-  std::string name() const override { return "mumps"; }
+  /// "mumps", or "mumps_single" for single precision.
+  std::string name() const override;
 
   /// Megabytes MUMPS allocated during the last factorization (INFOG(18)); 0 before one.
   double factorization_megabytes() const;
@@ -56,8 +67,8 @@ class MumpsSolver final : public DirectSolver {
   void solve_factorized(const VecX& b, VecX& x, bool for_preconditioner) override;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  Precision precision_;
+  std::unique_ptr<MumpsInstance> instance_;
 };
 
 }  // namespace vesicle

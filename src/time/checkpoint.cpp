@@ -66,6 +66,10 @@ Checkpoint read_checkpoint(const fs::path& path) {
   c.controller.previous_tau = file.real("controller_previous_tau");
   c.controller.previous_dphi = file.reals("controller_previous_dphi", -1, 1);
   c.controller.previous_du = file.reals("controller_previous_du", -1, 1);
+  // Checkpoints before the PI rule have no previous estimate: its first step is elementary.
+  if (file.has("controller_previous_error")) {
+    c.controller.previous_error = file.real("controller_previous_error");
+  }
   if (file.has("wall_s")) c.wall_s = file.real("wall_s");
   return c;
 }
@@ -143,6 +147,7 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_reals("controller_previous_tau", Eigen::MatrixXd::Constant(1, 1, c.previous_tau));
   file.set_reals("controller_previous_dphi", c.previous_dphi);
   file.set_reals("controller_previous_du", c.previous_du);
+  file.set_reals("controller_previous_error", Eigen::MatrixXd::Constant(1, 1, c.previous_error));
   file.set_reals("wall_s", Eigen::MatrixXd::Constant(1, 1, wall_s()));
   const fs::path path =
       directory_ / "checkpoints" / fmt::format("checkpoint_{:06d}.vckp", s.step);

@@ -49,17 +49,31 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
                                  extrapolation_defect(du, state_.previous_du, r));
     verdict.error = tau / (tau + state_.previous_tau) * defect;
     verdict.accepted = verdict.error <= s.tolerance || tau <= s.tau_min * (1 + 1e-12);
-    const Real factor =
-        verdict.error > 0 ? s.safety * std::sqrt(s.tolerance / verdict.error) : s.max_growth;
-    state_.tau = std::clamp(tau * std::clamp(factor, s.max_shrink, s.max_growth), s.tau_min,
-                            s.tau_max);
+    state_.tau =
+        std::clamp(tau * step_factor(verdict.error, verdict.accepted), s.tau_min, s.tau_max);
   }
+  state_.after_rejection = !verdict.accepted;
   if (verdict.accepted) {
     state_.previous_tau = tau;
     state_.previous_dphi = dphi;
     state_.previous_du = du;
+    state_.previous_error = verdict.error;
   }
   return verdict;
+}
+
+Real TimeStepController::step_factor(Real error, bool accepted) const {
+  const TimeStepSettings& s = settings_;
+  const bool pi = s.rule == StepSizeRule::pi;
+  const Real growth = pi && state_.after_rejection ? 1.0 : s.max_growth;
+  if (error == 0) return growth;
+  const Real target = s.safety * s.safety * s.tolerance;
+  // The PI update needs the previous estimate; a rejected step is cut by the elementary rule.
+  const Real factor = pi && accepted && state_.previous_error > 0
+                          ? std::pow(target / error, 0.1) *
+                                std::pow(state_.previous_error / error, 0.1)
+                          : std::sqrt(target / error);
+  return std::clamp(factor, s.max_shrink, growth);
 }
 
 Real TimeStepController::retry_tau(Real tau) const {

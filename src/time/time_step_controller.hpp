@@ -5,8 +5,21 @@
 
 namespace vesicle {
 
+/// How the adaptive step follows the error estimate (docs/model.md "Time step control").
+enum class StepSizeRule {
+  /// tau * sqrt(safety^2 tolerance / e_n): reacts to every fluctuation of the estimate.
+  elementary,
+  /// A PI controller (Gustafsson's form), tau * (safety^2 tolerance / e_n)^0.1 *
+  /// (e_{n-1} / e_n)^0.1, with no growth in the step after a rejection: a smooth tau, so the
+  /// estimate rarely overshoots. The gains keep the loop stable for estimates growing like
+  /// tau^p for 2 <= p <= 6 (the usual 0.15 and 0.2 for p = 2 oscillate at p = 4, and in the
+  /// fast phase of a run the estimate grows faster than tau^2: docs/benchmarks.md).
+  pi,
+};
+
 struct TimeStepSettings {
   bool adaptive = false;
+  StepSizeRule rule = StepSizeRule::pi;  ///< adaptive: the step size update
   Real tau = 1e-3;          ///< the fixed step; the first step when adaptive
   Real tolerance = 1e-3;    ///< adaptive: allowed local error per step (max norm of phi and u)
   Real tau_min = 1e-7;      ///< adaptive: smallest step; also the floor of failure retries
@@ -24,6 +37,10 @@ struct TimeStepControllerState {
   Real previous_tau = 0;     ///< tau of the last accepted step (0 before the first)
   VecX previous_dphi;        ///< phi^{n-1} - phi^{n-2} of the last accepted step
   VecX previous_du;          ///< u^{n-1} - u^{n-2} of the last accepted step
+  Real previous_error = 0;   ///< the estimate e of the last accepted step (0: none)
+  /// The last judged step was rejected. Always false after an accepted step, hence not in
+  /// checkpoints (which are written after accepted steps).
+  bool after_rejection = false;
 };
 
 /// Estimates the local error of the first-order scheme by comparing each step's increments of
@@ -34,7 +51,9 @@ struct TimeStepControllerState {
 /// node update Y^n does not enter: its tangential part is the mesh redistribution of the BGN
 /// equations, which does not scale with tau (an estimate including it drove tau to tau_min in a
 /// run), and its normal part is tau u.nu. The step is rejected if e > tolerance; the next tau is
-///   tau * clamp(safety * sqrt(tolerance / e), max_shrink, max_growth), within [tau_min, tau_max].
+/// tau times the factor of `rule` (after a rejection always the elementary one), clamped to
+/// [max_shrink, max_growth] (to at most 1 for `pi` right after a rejection), within
+/// [tau_min, tau_max]. Both rules settle where e = safety^2 tolerance.
 class TimeStepController {
  public:
   explicit TimeStepController(TimeStepSettings settings);
@@ -57,6 +76,8 @@ class TimeStepController {
   void restore(TimeStepControllerState state) { state_ = std::move(state); }
 
  private:
+  Real step_factor(Real error, bool accepted) const;
+
   TimeStepSettings settings_;
   TimeStepControllerState state_;
 };

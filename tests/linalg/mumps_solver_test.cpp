@@ -1,12 +1,14 @@
 // MumpsSolver beyond the checks every direct solver passes (direct_solver_test.cpp): each
-// ordering of this MUMPS build, the factorization statistics, several live instances, and the
-// solver as the preconditioner of the lagged-factorization GMRES ("lagged_mumps").
+// ordering of this MUMPS build, the factorization statistics, several live instances, the
+// solver as the preconditioner of the lagged-factorization GMRES ("lagged_mumps"), and the
+// single-precision factors ("lagged_mumps_single").
 #include "linalg/mumps_solver.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "linalg/bordered_matrix.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "test_matrices.hpp"
 
@@ -115,6 +117,57 @@ TEST(MumpsSolver, PreconditionsLaggedGmres) {
   const SolveStats stats = solver->solve(b, x);
   EXPECT_LT(relative_residual(A2, x, b), 1e-8);
   EXPECT_GT(stats.iterations, 1);  // GMRES with the lagged factorization, not a fresh LU
+}
+
+// Rounded to float, the factors solve to about float precision times the condition number:
+// enough for a preconditioner, visibly not a double-precision solve.
+TEST(MumpsSolver, SinglePrecisionFactorsSolveToFloatAccuracy) {
+  MumpsSolver single(MumpsSolver::Ordering::pord, MumpsSolver::Precision::single);
+  EXPECT_EQ(single.name(), "mumps_single");
+  const SparseMatrix A = test::oseen_saddle_point(20, 2.0);
+  const VecX b = test::random_vector(static_cast<Index>(A.rows()), 8);
+  single.factorize(A);
+  VecX x;
+  const double residual = single.solve(b, x).relative_residual;
+  EXPECT_LT(residual, 1e-4);
+  EXPECT_GT(residual, 1e-12);
+  // The same factors in less memory: the reals take half, the integer arrays as much
+  // (INFOG(18) counts whole megabytes, hence a larger A; 7 against 9 MB here).
+  const SparseMatrix P = test::poisson_2d(120);
+  MumpsSolver full, rounded(MumpsSolver::Ordering::pord, MumpsSolver::Precision::single);
+  full.factorize(P);
+  rounded.factorize(P);
+  EXPECT_EQ(rounded.factor_entries(), full.factor_entries());
+  EXPECT_LT(rounded.factorization_megabytes(), 0.85 * full.factorization_megabytes());
+}
+
+// Under GMRES (double-precision residual) the single-precision factors of an earlier matrix
+// reach the double-precision tolerance, with and without an eliminated border.
+TEST(MumpsSolver, SinglePrecisionFactorsPreconditionLaggedGmresToDoubleAccuracy) {
+  const SparseMatrix A1 = test::oseen_saddle_point(12, 1.0);
+  const SparseMatrix A2 = test::perturbed(A1, 1e-3, 6);
+  const VecX b = test::random_vector(static_cast<Index>(A1.rows()), 7);
+  const Eigen::MatrixXd C = Eigen::MatrixXd::Random(A1.rows(), 3);
+  for (const int border : {0, 3}) {
+    const auto solver = make_linear_solver("lagged_mumps_single", border);
+    EXPECT_EQ(solver->name(), border == 0 ? "lagged_mumps_single"
+                                          : "lagged_bordered[mumps_single]");
+    const SparseMatrix M1 = border == 0 ? A1 : bordered_matrix(A1, 0, C);
+    const SparseMatrix M2 = border == 0 ? A2 : bordered_matrix(A2, 0, C);
+    const VecX c = test::random_vector(static_cast<Index>(M1.rows()), 7);
+    solver->factorize(M1);
+    VecX x;
+    EXPECT_LT(solver->solve(c, x).relative_residual, 1e-10);
+    solver->factorize(M2);
+    const SolveStats stats = solver->solve(c, x);
+    EXPECT_LT(relative_residual(M2, x, c), 1e-10);
+    EXPECT_LE(stats.iterations, 10);  // the same factors, no refactorization
+  }
+}
+
+TEST(MumpsSolver, SinglePrecisionIsNotOfferedAsADirectSolver) {
+  test::expect_error_containing([] { make_linear_solver("mumps_single"); },
+                                {"'mumps_single'", "lagged_mumps_single"});
 }
 
 }  // namespace

@@ -119,6 +119,66 @@ TEST(TimeStepController, VelocityCountsLikePhi) {
   EXPECT_NEAR(c.judge(f[1], f[2], 0.01).error, 5.0 * 0.01 * 0.01, 1e-15);
 }
 
+// A problem whose error estimate grows like C tau^4 rather than tau^2, as it does in the fast
+// phase of a run (docs/benchmarks.md, "Adaptive time step"): each step's increment of phi is
+// the extrapolation of the last accepted one plus a defect that makes e = C tau^4 exactly.
+// Runs `accepted_steps` accepted steps from tau = 1e-4; returns the rejected attempts.
+int rejections_at_quartic_error(StepSizeRule rule, int accepted_steps) {
+  const Real C = 1e4;
+  TimeStepSettings s = adaptive(1e-4, 1e-4);
+  s.rule = rule;
+  s.tau_max = 1.0;
+  TimeStepController c(s);
+  SurfaceFields before;
+  before.phi = VecX::Constant(1, 0.0);
+  Real previous_tau = 0, previous_dphi = 0;
+  int rejected = 0;
+  for (int n = 0; n < accepted_steps;) {
+    const Real tau = c.tau();
+    SurfaceFields after = before;
+    const Real dphi = previous_tau == 0 ? tau : tau / previous_tau * previous_dphi +
+                                                    (tau + previous_tau) / tau * C * std::pow(tau, 4);
+    after.phi[0] += dphi;
+    if (c.judge(before, after, tau).accepted) {
+      before = after;
+      previous_tau = tau;
+      previous_dphi = dphi;
+      ++n;
+    } else {
+      ++rejected;
+    }
+  }
+  return rejected;
+}
+
+// The elementary rule assumes e ~ tau^2: it doubles tau, the estimate grows 16-fold, the step is
+// rejected, and so on every other step. The PI rule settles the step instead.
+TEST(TimeStepController, PiRuleSettlesWhereTheElementaryRuleKeepsRejecting) {
+  const int elementary = rejections_at_quartic_error(StepSizeRule::elementary, 200);
+  const int pi = rejections_at_quartic_error(StepSizeRule::pi, 200);
+  EXPECT_GT(elementary, 150);
+  EXPECT_EQ(pi, 0);
+}
+
+// After a rejection the PI rule does not grow the step that follows, however small its estimate.
+TEST(TimeStepController, PiRuleDoesNotGrowRightAfterARejection) {
+  TimeStepController c(adaptive(0.1, 1e-6));
+  c.judge(at(1, 0), at(1, 0.1), 0.1);  // increment 0.01
+  EXPECT_FALSE(c.judge(at(1, 0.1), at(1, 0.2), 0.1).accepted);
+  const Real retry = c.tau();
+  ASSERT_NEAR(retry, 0.02, 1e-15);
+  // Increments on the linear extrapolation of the last accepted one: estimate 0, which would
+  // allow max_growth.
+  SurfaceFields from = at(1, 0.1), to = from;
+  to.phi[0] += 0.01 * retry / 0.1;
+  EXPECT_TRUE(c.judge(from, to, retry).accepted);
+  EXPECT_EQ(c.tau(), retry);
+  from = to;
+  to.phi[0] += 0.01 * retry / 0.1;
+  EXPECT_TRUE(c.judge(from, to, retry).accepted);
+  EXPECT_EQ(c.tau(), 2 * retry);  // growth again from the second accepted step on
+}
+
 TEST(TimeStepController, InconsistentSettingsAreRefused) {
   TimeStepSettings s = adaptive(1e-3, 1e-3);
   s.tau_max = 1e-4;
