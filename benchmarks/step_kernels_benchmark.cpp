@@ -8,6 +8,8 @@
 //   <system>_solve/L<l>/lagged  the configured lagged_mumps: GMRES on the step-2 system,
 //                               preconditioned by the step-1 factorization, started from the
 //                               step-1 solution as a run does (counter `iterations`)
+//   <system>_solve/L<l>/lagged_single  the same with single-precision factors
+//                               (lagged_mumps_single)
 // Run with repetitions and read the medians:
 //
 //   step_kernels_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -16,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "common/stopwatch.hpp"
 #include "linalg/make_linear_solver.hpp"
@@ -147,15 +150,17 @@ void flow_assembly(benchmark::State& state, int l) {
   state.counters["elements"] = static_cast<double>(s.surface.geometry().n_elements());
 }
 
-/// Solves system 2 of `recorded`: fresh (a numeric factorization of it) or lagged (GMRES with
-/// the factorization of system 1, initial guess the solution of system 1).
-void solve(benchmark::State& state, int l, bool flow, bool lagged) {
+/// Solves system 2 of `recorded` with the solver `name`: fresh ("mumps": a numeric
+/// factorization of it) or lagged (GMRES with the factorization of system 1, initial guess the
+/// solution of system 1).
+void solve(benchmark::State& state, int l, bool flow, const std::string& name) {
+  const bool lagged = name != "mumps";
   Level& s = level(l);
   const RecordingSolver& r = flow ? *s.flow : *s.ch;
   const SparseMatrix& A1 = r.matrices[0];
   const SparseMatrix& A2 = r.matrices[1];
   const VecX& b2 = r.rhs[1];
-  const auto solver = make_linear_solver(lagged ? "lagged_mumps" : "mumps");
+  const auto solver = make_linear_solver(name);
   solver->factorize(A1);  // analysis; the lagged solver's preconditioner
   SolveStats stats;
   for (auto _ : state) {
@@ -182,10 +187,11 @@ void register_benchmarks() {
     add("geometry" + L, geometry_update, l);
     add("cahn_hilliard_assembly" + L, cahn_hilliard_assembly, l);
     add("flow_assembly" + L, flow_assembly, l);
-    for (const bool lagged : {false, true}) {
-      const std::string variant = lagged ? "/lagged" : "/fresh";
-      add("cahn_hilliard_solve" + L + variant, solve, l, false, lagged);
-      add("flow_solve" + L + variant, solve, l, true, lagged);
+    for (const auto& [variant, name] :
+         {std::pair<std::string, std::string>{"/fresh", "mumps"}, {"/lagged", "lagged_mumps"},
+          {"/lagged_single", "lagged_mumps_single"}}) {
+      add("cahn_hilliard_solve" + L + variant, solve, l, false, name);
+      add("flow_solve" + L + variant, solve, l, true, name);
     }
   }
 }

@@ -1,12 +1,13 @@
 #pragma once
 // The shape operator B_h used by the model terms (beta, the GL normal force, K), per quadrature
 // point, by either method of MODEL.md 3.3.
+#include <Eigen/IterativeLinearSolvers>
+
 #include <memory>
 #include <vector>
 
 #include "assembly/element_coloring.hpp"
 #include "assembly/system_matrix.hpp"
-#include "linalg/linear_solver.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "models/model_parameters.hpp"
 
@@ -25,7 +26,9 @@ class ShapeOperatorField {
   ShapeOperatorField& operator=(const ShapeOperatorField&) = delete;
 
   /// Recomputes B_h on the (moved) surface of the same mesh. The projected normal's mass matrix
-  /// pattern and the solver's symbolic analysis are kept from the first computation.
+  /// pattern is kept from the first computation; its three solves are conjugate gradients with
+  /// the Jacobi preconditioner from a zero guess (no factorization, and nothing carried from
+  /// step to step that a restart would have to rebuild).
   void update(const SurfaceGeometry& geometry, const ElementColoring& coloring);
 
   const Mat3& at(Index t, Index q) const { return B_[static_cast<std::size_t>(t) * nq_ + q]; }
@@ -38,7 +41,7 @@ class ShapeOperatorField {
     ScalarSpace space;
     BlockLayout layout;
     SystemMatrix mass;
-    std::unique_ptr<LinearSolver> solver;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper> solver;
   };
 
   ShapeOperatorMethod method_;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "common/error.hpp"
 #include "linalg/make_linear_solver.hpp"
@@ -78,6 +79,28 @@ TEST_P(NodeMove, GivesTheSurfaceOfAFreshObjectOnTheMovedNodes) {
 INSTANTIATE_TEST_SUITE_P(BothShapeOperators, NodeMove,
                          ::testing::Values(ShapeOperatorMethod::p2_map,
                                            ShapeOperatorMethod::projected_normal));
+
+// On the unit sphere B = -P. The projected normal's B_h (conjugate gradients for the L2
+// projection) converges to it at second order in h, down to level 5.
+TEST(ProjectedNormal, ConvergesToTheSphereShapeOperatorAtSecondOrder) {
+  std::vector<Real> errors;
+  for (const int level : {2, 3, 4, 5}) {
+    const DiscreteSurface surface(make_icosphere(level), rule(),
+                                  ShapeOperatorMethod::projected_normal);
+    const SurfaceGeometry& g = surface.geometry();
+    Real error = 0;
+    for (Index t = 0; t < g.n_elements(); ++t) {
+      for (Index q = 0; q < g.n_quadrature_points(); ++q) {
+        const Mat3 exact = -g.at(t, q).P();
+        error = std::max(error, (surface.shape_operator().at(t, q) - exact).norm());
+      }
+    }
+    errors.push_back(error);
+  }
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    EXPECT_GT(std::log2(errors[k - 1] / errors[k]), 1.8) << "levels " << k + 1 << " to " << k + 2;
+  }
+}
 
 // The fields of one Cahn-Hilliard and one flow step from rest on `surface`.
 struct StepFields {
