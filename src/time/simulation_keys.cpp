@@ -63,7 +63,7 @@ ConfigSchema make_simulation_schema() {
   s.declare_boolean("adaptive_tau", false,
                     "adapt tau to the local error estimate of phi and u (docs/model.md \"Time step control\"); false = fixed tau");
   s.declare_real   ("tau_tolerance", 1e-3, R::greater_than(0), "1", "adaptive_tau: allowed local error per step, max norm of the change of phi and of the velocity");
-  s.declare_choice ("tau_rule",    "pi", {"pi", "elementary"}, "adaptive_tau: the step size update: pi = a PI controller, smooth and with no growth right after a rejection (fewer rejections), elementary = tau sqrt(0.81 tau_tolerance / e) (docs/model.md \"Time step control\")");
+  s.declare_choice ("tau_rule",    "elementary", {"elementary", "pi"}, "adaptive_tau: the step size update: elementary = tau sqrt(0.81 tau_tolerance / e); pi = a PI controller, smooth and with no growth right after a rejection (half the rejections, but T no closer) (docs/model.md \"Time step control\")");
   s.declare_real   ("tau_min",     1e-7, R::greater_than(0),   "1", "smallest time step (adaptive_tau), and the floor of the retries of failed steps");
   s.declare_real   ("tau_max",     0.1,  R::greater_than(0),   "1", "largest time step (adaptive_tau)");
   s.declare_integer("max_retries", 3,    R::at_least(0),       "", "a failed step (solver failure, NaN, folded or degenerate mesh) is retried this often, each time with half the time step");

@@ -19,7 +19,7 @@ enum class StepSizeRule {
 
 struct TimeStepSettings {
   bool adaptive = false;
-  StepSizeRule rule = StepSizeRule::pi;  ///< adaptive: the step size update
+  StepSizeRule rule = StepSizeRule::elementary;  ///< adaptive: the step size update
   Real tau = 1e-3;          ///< the fixed step; the first step when adaptive
   Real tolerance = 1e-3;    ///< adaptive: allowed local error per step (max norm of phi and u)
   Real tau_min = 1e-7;      ///< adaptive: smallest step; also the floor of failure retries

@@ -109,6 +109,28 @@ TEST_F(CheckpointTest, RestartFromFileIsBitwiseTheUninterruptedRun) {
             testing::read_file(part / "fields_000006.vtu"));
 }
 
+// The PI rule carries its previous error estimate through the checkpoint.
+TEST_F(CheckpointTest, RestartWithThePiRuleIsBitwiseTheUninterruptedRun) {
+  TimeStepSettings pi = adaptive();
+  pi.rule = StepSizeRule::pi;
+  Simulation a(make_icosphere(1), settings());
+  TimeStepController ca(pi);
+  run(a, ca, folder_ / "full", 6, true);
+  Simulation b(make_icosphere(1), settings());
+  TimeStepController cb(pi);
+  run(b, cb, folder_ / "part", 4, true);
+  const Checkpoint c = read_checkpoint(list_checkpoints(folder_ / "part").front());
+  ASSERT_EQ(c.state.step, 4);
+  EXPECT_GT(c.controller.previous_error, 0.0);
+  Simulation restarted(make_icosphere(1), settings());
+  restarted.restore(c.state);
+  TimeStepController cr(pi);
+  cr.restore(c.controller);
+  run(restarted, cr, folder_ / "part", 6, false);
+  expect_same_state(a.state(), restarted.state());
+  EXPECT_EQ(ca.tau(), cr.tau());
+}
+
 // A run stopped between output steps writes the stop's snapshot; a restart from the stop's
 // checkpoint that stops again at once (or goes on) must not list that snapshot twice.
 TEST_F(CheckpointTest, RestartAtTheStopSnapshotDoesNotWriteItAgain) {

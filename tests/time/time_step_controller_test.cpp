@@ -162,7 +162,9 @@ TEST(TimeStepController, PiRuleSettlesWhereTheElementaryRuleKeepsRejecting) {
 
 // After a rejection the PI rule does not grow the step that follows, however small its estimate.
 TEST(TimeStepController, PiRuleDoesNotGrowRightAfterARejection) {
-  TimeStepController c(adaptive(0.1, 1e-6));
+  TimeStepSettings s = adaptive(0.1, 1e-6);
+  s.rule = StepSizeRule::pi;
+  TimeStepController c(s);
   c.judge(at(1, 0), at(1, 0.1), 0.1);  // increment 0.01
   EXPECT_FALSE(c.judge(at(1, 0.1), at(1, 0.2), 0.1).accepted);
   const Real retry = c.tau();
