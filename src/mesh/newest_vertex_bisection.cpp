@@ -1,5 +1,7 @@
 #include "mesh/newest_vertex_bisection.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 
 #include "common/error.hpp"
@@ -336,6 +338,84 @@ MeshChange NewestVertexBisection::swap_edges(const std::vector<Index>& edges,
     change.nodes[n_vertices_ + e] = swapped.nodes[n_vertices_ + s];
   }
   return change;
+}
+
+// history(): a format tag, the counts, then per element v, mesh_v, parent, children, generation,
+// bisected, alive; the roots; the midpoints as (edge key, vertex) pairs in key order. The leaves
+// and the leaf mesh follow from these (rebuild_mesh).
+namespace {
+constexpr std::int64_t history_format = 1;
+constexpr std::size_t element_record = 12;
+}  // namespace
+
+std::vector<std::int64_t> NewestVertexBisection::history() const {
+  std::vector<std::int64_t> h{history_format,
+                              n_base_vertices_,
+                              n_vertices_,
+                              static_cast<std::int64_t>(elements_.size()),
+                              static_cast<std::int64_t>(roots_.size()),
+                              static_cast<std::int64_t>(midpoints_.size())};
+  for (const Element& e : elements_) {
+    h.insert(h.end(), e.v.begin(), e.v.end());
+    h.insert(h.end(), e.mesh_v.begin(), e.mesh_v.end());
+    h.insert(h.end(), {e.parent, e.children[0], e.children[1], e.generation,
+                       static_cast<std::int64_t>(e.bisected), static_cast<std::int64_t>(e.alive)});
+  }
+  h.insert(h.end(), roots_.begin(), roots_.end());
+  std::vector<std::pair<std::uint64_t, Index>> midpoints(midpoints_.begin(), midpoints_.end());
+  std::sort(midpoints.begin(), midpoints.end());
+  for (const auto& [key, m] : midpoints) {
+    h.push_back(static_cast<std::int64_t>(key));
+    h.push_back(m);
+  }
+  return h;
+}
+
+NewestVertexBisection NewestVertexBisection::from_history(const std::vector<std::int64_t>& h,
+                                                          const std::string& what) {
+  const auto fail = [&](const std::string& problem) {
+    VESICLE_THROW(what << ": not a bisection history (" << problem << ")");
+  };
+  if (h.size() < 6 || h[0] != history_format) fail("unknown format");
+  NewestVertexBisection b;
+  b.n_base_vertices_ = h[1];
+  b.n_vertices_ = h[2];
+  const auto n_elements = static_cast<std::size_t>(h[3]);
+  const auto n_roots = static_cast<std::size_t>(h[4]);
+  const auto n_midpoints = static_cast<std::size_t>(h[5]);
+  if (h[3] < 0 || h[4] < 0 || h[5] < 0 ||
+      h.size() != 6 + element_record * n_elements + n_roots + 2 * n_midpoints) {
+    fail(fmt::format("{} integers do not match the counts", h.size()));
+  }
+  if (b.n_base_vertices_ < 3 || b.n_vertices_ < b.n_base_vertices_) fail("vertex counts");
+  const auto vertex = [&](std::int64_t v) {
+    if (v < 0 || v >= b.n_vertices_) fail(fmt::format("vertex {} out of range", v));
+    return static_cast<Index>(v);
+  };
+  const auto element = [&](std::int64_t e, bool optional) {
+    if ((optional && e == -1)) return Index{-1};
+    if (e < 0 || e >= h[3]) fail(fmt::format("element {} out of range", e));
+    return static_cast<Index>(e);
+  };
+  std::size_t k = 6;
+  b.elements_.resize(n_elements);
+  for (Element& e : b.elements_) {
+    for (Index& v : e.v) v = vertex(h[k++]);
+    for (Index& v : e.mesh_v) v = vertex(h[k++]);
+    e.parent = element(h[k++], true);
+    for (Index& c : e.children) c = element(h[k++], true);
+    e.generation = static_cast<int>(h[k++]);
+    e.bisected = h[k++] != 0;
+    e.alive = h[k++] != 0;
+  }
+  for (std::size_t r = 0; r < n_roots; ++r) b.roots_.push_back(element(h[k++], false));
+  for (std::size_t m = 0; m < n_midpoints; ++m) {
+    const auto key = static_cast<std::uint64_t>(h[k++]);
+    b.midpoints_[key] = vertex(h[k++]);
+  }
+  b.rebuild_mesh();
+  b.mesh_.check_closed_surface(what);
+  return b;
 }
 
 }  // namespace vesicle

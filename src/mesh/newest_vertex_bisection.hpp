@@ -2,6 +2,7 @@
 // Conforming local refinement and coarsening of a closed triangulation by newest-vertex bisection
 // (MODEL.md 8), with the refinement history that coarsening undoes.
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -52,7 +53,17 @@ class NewestVertexBisection {
   /// the new roots last).
   MeshChange swap_edges(const std::vector<Index>& edges, const Points& vertices);
 
+  /// The whole forest as integers (what a checkpoint stores): from_history() gives back an object
+  /// that behaves bitwise as this one under every later operation.
+  std::vector<std::int64_t> history() const;
+  /// The forest of history(). Throws vesicle::Error if the record is not one history() wrote
+  /// (sizes, indices out of range, a leaf mesh that is not a closed surface); `what` names the
+  /// record in the message.
+  static NewestVertexBisection from_history(const std::vector<std::int64_t>& history,
+                                            const std::string& what);
+
  private:
+  NewestVertexBisection() = default;
   using Triangle = TriangleMesh::Triangle;
   struct Element {
     Triangle v;       // v[0] opposite the refinement edge (v[1], v[2]); counter-clockwise
@@ -68,7 +79,7 @@ class NewestVertexBisection {
   std::vector<bool> marked_leaves(const std::vector<Index>& marked, const char* operation) const;
   void rebuild_mesh();
 
-  Index n_base_vertices_;
+  Index n_base_vertices_ = 0;
   std::vector<Element> elements_;
   std::vector<Index> roots_;  // the base triangles in order, then the pairs made by swaps
   std::unordered_map<std::uint64_t, Index> midpoints_;  // bisected edge -> its midpoint vertex

@@ -2,6 +2,7 @@ add_library(vesicle_models STATIC
   laplace_beltrami_problem.cpp
   discrete_surface.cpp
   surface_modification.cpp
+  surface_adaptation.cpp
   adaptation_marking.cpp
   shape_operator.cpp
   surface_flow_step.cpp

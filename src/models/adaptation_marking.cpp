@@ -55,6 +55,10 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
                 "adaptation marking: interface_h must be positive, got " << par.interface_h);
   VESICLE_CHECK(par.curvature_bound > 0, "adaptation marking: curvature_bound must be positive, got "
                                              << par.curvature_bound);
+  VESICLE_CHECK(par.max_generation > par.base_generation,
+                "adaptation marking: max_generation (" << par.max_generation
+                                                        << ") must exceed base_generation ("
+                                                        << par.base_generation << ")");
   VESICLE_CHECK(static_cast<Index>(generation.size()) == mesh.n_triangles(),
                 "adaptation marking: " << generation.size() << " generations for "
                                        << mesh.n_triangles() << " triangles");
@@ -69,7 +73,9 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       curvature = std::max(curvature, B.at(t, q).norm());
     }
-    if ((band[t] && h[t] > par.interface_h) || h[t] * curvature > par.curvature_bound) {
+    const bool coarse =
+        (band[t] && h[t] > par.interface_h) || h[t] * curvature > par.curvature_bound;
+    if (coarse && generation[t] < par.max_generation) {
       marks.refine.push_back(t);
     } else if (!band[t] && generation[t] > par.base_generation &&
                2.0 * h[t] * curvature <= par.curvature_bound) {

@@ -24,6 +24,9 @@ struct MarkingParameters {
   /// level) or below is coarsened; pass it to NewestVertexBisection::coarsen as min_generation,
   /// so that its cascade stops there too.
   int base_generation = 0;
+  /// No element of this generation or above is refined, by either rule (the finest level:
+  /// 2 (adapt_max_level - level) for an icosphere).
+  int max_generation = 1000;
   /// Edges whose two triangles have an angle below this (degrees) are swapped, if the swap is
   /// possible and raises the smaller angle.
   Real min_angle_degrees = 20;
@@ -32,8 +35,8 @@ struct MarkingParameters {
 /// The sets of one marking, all in the numbering of the marked mesh. Refining, coarsening and
 /// swapping renumber the mesh, so a driver applies one set and marks the new mesh again.
 struct AdaptationMarks {
-  /// Triangles in the band (with buffer) coarser than interface_h, or with h_T |B_h|_T above
-  /// curvature_bound; increasing.
+  /// Triangles below max_generation in the band (with buffer) coarser than interface_h, or with
+  /// h_T |B_h|_T above curvature_bound; increasing.
   std::vector<Index> refine;
   /// Triangles outside the band with buffer, above base_generation, whose parents would not be
   /// refined for curvature (one level: coarsen's cascade may go further, and the next marking
@@ -46,7 +49,7 @@ struct AdaptationMarks {
 /// Marks the surface for phi (P2, one value per node) and the generation of every triangle
 /// (NewestVertexBisection::generation). Throws vesicle::Error if phi or generation has the wrong
 /// size or a parameter is out of range (delta outside (0, 1), negative buffer_layers,
-/// interface_h or curvature_bound not positive).
+/// interface_h or curvature_bound not positive, max_generation not above base_generation).
 AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
                                 const std::vector<int>& generation,
                                 const MarkingParameters& parameters);
