@@ -48,6 +48,7 @@ Checkpoint read_checkpoint(const fs::path& path) {
   c.version = file.text("version");
   c.config = file.text("config");
   c.triangles = file.integers("triangles");
+  if (file.has("bisection_history")) c.bisection_history = file.integers("bisection_history");
   SimulationState& s = c.state;
   const Index n = static_cast<Index>(file.integer("n_p2_nodes"));
   s.nodes = file.reals("nodes", n, 3);
@@ -130,6 +131,9 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
     for (int j = 0; j < 3; ++j) triangles.push_back(mesh.triangle(t)[j]);
   }
   file.set_integers("triangles", std::move(triangles));
+  if (const SurfaceAdaptation* adaptation = simulation.adaptation()) {
+    file.set_integers("bisection_history", adaptation->bisection().history());
+  }
   file.set_integers("n_p2_nodes", {mesh.n_p2_nodes()});
   file.set_reals("nodes", s.nodes);
   const auto fields = fields_of(s.fields);

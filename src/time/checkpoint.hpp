@@ -17,6 +17,9 @@ struct Checkpoint {
   std::string config;   ///< the resolved configuration of the run (TOML)
   std::string version;  ///< of the vesicle that wrote it
   std::vector<std::int64_t> triangles;  ///< vertex triangles, 3 per triangle (the mesh check)
+  /// With mesh adaptation: the refinement history (NewestVertexBisection::history), whose leaf
+  /// mesh the state lives on; empty otherwise.
+  std::vector<std::int64_t> bisection_history;
   /// Wall time of the run up to this checkpoint, summed over the processes that continued it
   /// (0 in checkpoints written before vesicle recorded it).
   Real wall_s = 0;
@@ -25,7 +28,8 @@ struct Checkpoint {
 /// Reads and verifies a checkpoint file (format version, size, checksum, every record's size);
 /// throws vesicle::Error naming the file and what is wrong.
 Checkpoint read_checkpoint(const std::filesystem::path& path);
-/// Throws unless the checkpoint was written on `mesh` (same P2 node count and triangles).
+/// Throws unless the checkpoint was written on `mesh` (same P2 node count and triangles). For an
+/// adapted run, `mesh` is the one restored from the bisection history.
 void check_checkpoint_mesh(const Checkpoint& checkpoint, const TriangleMesh& mesh,
                            const std::filesystem::path& path);
 

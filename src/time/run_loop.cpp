@@ -87,6 +87,19 @@ std::optional<StopReason> RunLoop::stop_before_step() const {
 }
 
 std::optional<StopReason> RunLoop::step() {
+  try {
+    if (const auto report = simulation_.adapt_if_due(); report && report->changed()) {
+      notify(hooks_, fmt::format("after step {}: mesh adapted, {} -> {} triangles",
+                                 simulation_.step_count(), report->triangles_before,
+                                 report->triangles_after));
+    }
+  } catch (const Error& e) {
+    result_.reason = StopReason::failure;
+    result_.message = e.what();
+    result_.failed_step = simulation_.step_count() + 1;
+    result_.failed_t = simulation_.time();
+    return StopReason::failure;
+  }
   const Real E_previous = simulation_.diagnostics().E_total;
   if (!advance(simulation_, controller_, criteria_.t_end, hooks_, result_)) {
     return StopReason::failure;

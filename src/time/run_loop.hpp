@@ -65,8 +65,9 @@ class RunLoop {
 
   /// The rule that stops the run before another step: interrupted, end_time or max_steps.
   std::optional<StopReason> stop_before_step() const;
-  /// One accepted step; the rule that stops the run after it (failure, critical_time,
-  /// equilibrium), if any. After a failure the state is that of the last good step.
+  /// One accepted step, after the mesh adaptation if one is due; the rule that stops the run
+  /// after it (failure, critical_time, equilibrium), if any. After a failure the state is that
+  /// of the last good step.
   std::optional<StopReason> step();
   /// Ends the run with `reason`: the final snapshot if missing and a checkpoint of the current
   /// step if none was written at it. Returns result() with the reason and the wall time.

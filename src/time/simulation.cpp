@@ -9,6 +9,7 @@
 #include "common/stopwatch.hpp"
 #include "geometry/nodal_normals.hpp"
 #include "linalg/make_linear_solver.hpp"
+#include "mesh/newest_vertex_bisection.hpp"
 #include "mesh/ellipsoid.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/surface_folds.hpp"
@@ -22,6 +23,9 @@ namespace {
 // volume_constraint refuses initial surfaces with 1 - v below this (v the reduced volume): the
 // nearer the sphere, the nearer the volume multiplier to the constant pressure mode.
 constexpr Real kMinimumSphereDistance = 1e-3;
+// Rounds of refinement and relaxation of the initial mesh; the band moves by the relaxation's
+// tangential motion only, so two or three suffice.
+constexpr int kMaxInitialAdaptations = 5;
 
 struct NamedField {
   const char* name;
@@ -43,6 +47,12 @@ Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
       surface_(std::move(surface), triangle_quadrature(settings_.quadrature_degree),
                settings_.model.shape_operator) {
   VESICLE_CHECK(settings_.tau > 0, "time step tau must be > 0, got " << settings_.tau);
+  if (settings_.adaptation) {
+    VESICLE_CHECK(settings_.adaptation->interval >= 1,
+                  "mesh adaptation: the interval must be >= 1 step, got "
+                      << settings_.adaptation->interval);
+    adaptation_ = std::make_unique<SurfaceAdaptation>(surface_, settings_.adaptation->marking);
+  }
   make_solvers();
 }
 
@@ -58,6 +68,51 @@ void Simulation::make_solvers() {
 }
 
 void Simulation::refresh_solvers() { make_solvers(); }
+
+std::optional<AdaptationReport> Simulation::adapt_if_due() {
+  VESICLE_CHECK(has_state_, "Simulation::adapt_if_due called before initialize()");
+  if (!adaptation_) return std::nullopt;
+  const bool scheduled = step_ > 0 && step_ % settings_.adaptation->interval == 0;
+  if (!scheduled && !adaptation_->interface_outside_band(surface_, fields_.phi)) {
+    return std::nullopt;
+  }
+  const auto start = Clock::now();
+  const SimulationState before = state();
+  const std::vector<std::int64_t> history = adaptation_->bisection().history();
+  AdaptationReport report;
+  try {
+    report = adaptation_->adapt(surface_, fields_);
+  } catch (const Error&) {
+    // A degenerate element in a later change of the same adaptation: go back whole.
+    restore_mesh(history, before.nodes, "the mesh before the adaptation");
+    restore(before);
+    throw;
+  }
+  if (report.changed()) {
+    // w^{n-1} = u^{n-1} - Y^{n-1}/tau of the carried fields; the momenta and the volume keep
+    // their targets, which the next step's constraints hold.
+    w_ = settings_.model.surface_moves() ? VecX(fields_.u - fields_.Y / diagnostics_.tau)
+                                         : fields_.u;
+    const Real E_before = diagnostics_.E_total;
+    measure_state(surface_.geometry(), surface_.shape_operator(), fields_, settings_.model,
+                  diagnostics_);
+    adapt_energy_jump_ = diagnostics_.E_total - E_before;
+  }
+  adapt_s_ = seconds_since(start);
+  return report;
+}
+
+void Simulation::restore_mesh(const std::vector<std::int64_t>& history, const Points& nodes,
+                              const std::string& what) {
+  VESICLE_CHECK(adaptation_, what << ": holds an adapted mesh, but this run does not adapt");
+  const NewestVertexBisection forest = NewestVertexBisection::from_history(history, what);
+  VESICLE_CHECK(nodes.rows() == forest.mesh().n_p2_nodes(),
+                what << ": " << nodes.rows() << " nodes for a mesh of "
+                     << forest.mesh().n_p2_nodes() << " P2 nodes");
+  surface_.replace({forest.mesh(), nodes});
+  adaptation_ = std::make_unique<SurfaceAdaptation>(history, surface_,
+                                                    settings_.adaptation->marking, what);
+}
 
 SimulationState Simulation::state() const {
   return {surface_.geometry().nodes(), fields_, w_, t_, step_, diagnostics_, relaxation_iterations_,
@@ -83,7 +138,7 @@ void Simulation::restore(const SimulationState& state) {
   volume_ = state.volume;
 }
 
-const StepDiagnostics& Simulation::initialize() {
+void Simulation::set_initial_fields() {
   const ModelParameters& par = settings_.model;
   const Index n = surface_.mesh().n_p2_nodes();
   const SurfaceGeometry& geometry = surface_.geometry();
@@ -118,6 +173,18 @@ const StepDiagnostics& Simulation::initialize() {
   }
   fields_.p = VecX::Zero(surface_.mesh().n_vertices());
   w_ = fields_.u;  // Y^0 = 0
+}
+
+const StepDiagnostics& Simulation::initialize() {
+  const ModelParameters& par = settings_.model;
+  set_initial_fields();
+  // The refined mesh is relaxed and the fields set again on its nodes, whose band may differ a
+  // little from the coarse one's: repeat while the mesh changes.
+  for (int round = 0; adaptation_ && round < kMaxInitialAdaptations; ++round) {
+    if (!adaptation_->refine(surface_, fields_).changed()) break;
+    set_initial_fields();
+  }
+  const SurfaceGeometry& geometry = surface_.geometry();
   momenta_ = momenta(geometry, fields_.u);
   volume_ = geometry.volume();
   if (par.surface_moves() && par.volume_constraint) {
@@ -154,6 +221,8 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.step = step_ + 1;
   d.t = t_ + tau;
   d.tau = tau;
+  d.adapt_energy_jump = adapt_energy_jump_;
+  d.adapt_s = adapt_s_;
 
   SurfaceFields next = fields_;
   const Real E_previous = diagnostics_.E_total;
@@ -231,6 +300,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.E_rate_redistribution = (d.E_total - E_after_normal) / tau;
   d.step_s = seconds_since(start);
   fields_ = std::move(next);
+  adapt_energy_jump_ = adapt_s_ = 0;
   momenta_ = target;
   diagnostics_ = d;
   t_ = d.t;

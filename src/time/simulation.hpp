@@ -4,15 +4,23 @@
 // (4) lift every field by keeping its nodal values. Reads top-down: initialize(), step().
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "models/cahn_hilliard_step.hpp"
+#include "models/surface_adaptation.hpp"
 #include "models/surface_flow_step.hpp"
 #include "time/step_diagnostics.hpp"
 
 namespace vesicle {
 
 enum class InitialPhase { phi0, phi1, constant };
+
+/// Local mesh adaptation (MODEL.md 8) between steps.
+struct MeshAdaptationSettings {
+  MarkingParameters marking;
+  int interval = 10;  ///< adapt every this many steps, and whenever the interface leaves the band
+};
 
 /// Everything a simulation needs besides the surface (the surface comes from cli/ or a test).
 struct SimulationSettings {
@@ -30,6 +38,9 @@ struct SimulationSettings {
   Real relax_tolerance = 1e-5;    ///< pre-relaxation stops when max |Y| < this times max edge
   int relax_max_iterations = 100;
   Real min_angle_limit = 2;       ///< degrees: a moving-surface step whose mesh has a smaller angle fails
+  /// Adapt the mesh to the fields (the surface given to Simulation is the base mesh); none: the
+  /// mesh keeps its triangulation.
+  std::optional<MeshAdaptationSettings> adaptation;
 };
 
 /// Everything the next step depends on besides the settings and the mesh connectivity: what a
@@ -60,7 +71,8 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   /// Pre-relaxes the mesh of a moving surface (MODEL.md 3.3 "First step"), sets the initial
-  /// fields on the relaxed nodes and measures step 0.
+  /// fields on the relaxed nodes and measures step 0. With adaptation the mesh is refined where
+  /// the initial fields need it, then relaxed and the fields set again, until it stays.
   const StepDiagnostics& initialize();
   /// One time step of MODEL.md 3.4 of length tau. Throws vesicle::Error if a solve fails, a
   /// field is not finite, or the moved mesh is degenerate, folded or below min_angle_limit; the
@@ -68,6 +80,20 @@ class Simulation {
   const StepDiagnostics& step(Real tau);
   /// step(settings().tau)
   const StepDiagnostics& step() { return step(settings_.tau); }
+
+  /// With adaptation, adapts the mesh to the fields if it is due (every interval steps, or the
+  /// interface has left the refined band) and returns the report; the next step's diagnostics
+  /// carry the energy jump. Call it between steps (RunLoop does); state() afterwards is of the
+  /// new mesh. Throws vesicle::Error like modify_surface; the state is then unchanged.
+  std::optional<AdaptationReport> adapt_if_due();
+  /// The refinement history of the adapted mesh (null without adaptation): what a checkpoint
+  /// stores besides state().
+  const SurfaceAdaptation* adaptation() const { return adaptation_.get(); }
+  /// Continues a checkpoint's mesh: the leaf mesh of `history` (NewestVertexBisection::history)
+  /// with `nodes`, before restore(). Throws vesicle::Error naming `what` if the history is not
+  /// one of this base mesh's or this simulation does not adapt.
+  void restore_mesh(const std::vector<std::int64_t>& history, const Points& nodes,
+                    const std::string& what);
 
   SimulationState state() const;
   /// Continues from `state` (of this mesh): a rejected step's predecessor or a checkpoint.
@@ -90,6 +116,8 @@ class Simulation {
 
  private:
   void make_solvers();
+  /// The initial fields on the current nodes, after the pre-relaxation of a moving surface.
+  void set_initial_fields();
   void check_moved_mesh(const StepDiagnostics& d) const;
   /// The energy split of step(): E_total of `next` on S^{n-1} with every node moved by
   /// tau (u^n . n) n (n its nodal normal); sets d.max_redistribution from the update Y.
@@ -110,6 +138,9 @@ class Simulation {
   int n_gaussians_ = 0;
   Momenta momenta_;
   Real volume_ = 0;
+  std::unique_ptr<SurfaceAdaptation> adaptation_;
+  /// Of the adaptation before the next step: its energy jump and wall time.
+  Real adapt_energy_jump_ = 0, adapt_s_ = 0;
 };
 
 }  // namespace vesicle

@@ -91,6 +91,17 @@ ConfigSchema make_simulation_schema() {
   s.declare_integer("pre_relax_steps", 100, R::at_least(0),    "", "at most this many mesh relaxation solves (u = 0, no normal motion) before step 1; 0 = no pre-relaxation");
   s.declare_real   ("pre_relax_tol", 1e-5, R::greater_than(0), "1", "pre-relaxation stops once the largest node displacement of a solve is below this times the longest edge");
 
+  s.begin_group("mesh adaptation");
+  s.declare_boolean("adapt",       false,
+                    "adapt the mesh to the fields (MODEL.md 8, docs/model.md \"Mesh adaptation\"): refine the band around the interface to adapt_interface_spacing and where the curvature needs it, coarsen back elsewhere (never below the base mesh of `level`), swap edges of thin triangles; every adapt_interval steps and whenever the interface leaves the band. Use it with redistribution = incremental (the balance jolts the nodes after every modification)");
+  s.declare_integer("adapt_max_level", 6, R::closed(1, 12),   "", "adapt: finest level in the band, as an icosphere level (two bisections per level above `level`; for a torus or a mesh_file, levels above the mesh given)");
+  s.declare_integer("adapt_interval", 10, R::at_least(1),     "steps", "adapt: adapt the mesh every this many steps (and whenever the interface leaves the refined band)");
+  s.declare_real   ("adapt_interface_spacing", 0.5, R::greater_than(0), "eps", "adapt: target P2 node spacing h/2 in the interface band, in units of eps (h the longest vertex edge of a triangle)");
+  s.declare_real   ("adapt_band_delta", 0.1, R::greater_than(0).and_less_than(1),    "1", "adapt: the interface band holds the triangles with a P2 node where |phi| < 1 - adapt_band_delta");
+  s.declare_integer("adapt_buffer_layers", 2, R::at_least(0),  "", "adapt: triangle layers (sharing a vertex) added around the band, so that the interface stays inside it between adaptations");
+  s.declare_real   ("adapt_curvature_bound", 1.0, R::greater_than(0), "1", "adapt: refine triangles where h |B_h| exceeds this (necks; |B_h| = sqrt(2) on the unit sphere)");
+  s.declare_real   ("adapt_swap_angle", 15.0, R::closed(0, 60), "deg", "adapt: swap edges whose triangles have an angle below this, if the swap raises it; 0 = no swaps");
+
   s.begin_group("linear solver");
   s.declare_choice ("linear_solver", "lagged_mumps", {"lagged_mumps", "lagged_mumps_single", "lagged_umfpack", "lagged_sparselu", "mumps", "umfpack", "sparselu"},
                     "solver of each step's linear systems: GMRES preconditioned by an earlier MUMPS (single-precision MUMPS, UMFPACK, SparseLU) factorization, refactorized when GMRES slows down; or a fresh direct factorization every step (docs/benchmarks.md)");
@@ -106,6 +117,11 @@ ConfigSchema make_simulation_schema() {
     VESICLE_CHECK(!c.get_bool("volume_constraint") || model == "full" || model == "one_component",
                   "volume_constraint needs a moving surface (model full or one_component): "
                       << c.describe("volume_constraint") << ", " << c.describe("model"));
+  });
+  s.add_check("adapt_max_level > level", [](const Config& c) {
+    VESICLE_CHECK(!c.get_bool("adapt") || c.get_int("adapt_max_level") > c.get_int("level"),
+                  "adapt_max_level must exceed the base mesh's level: " << c.describe("adapt_max_level")
+                      << ", " << c.describe("level"));
   });
   s.add_check("surface = file needs a mesh_file", [](const Config& c) {
     VESICLE_CHECK(c.get_string("surface") != "file" || !c.get_string("mesh_file").empty(),

@@ -10,7 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/config/config_reader.hpp"
 #include "io/config/config_writer.hpp"
-#include "mesh/mesh_quality.hpp"
+#include "models/adaptation_marking.hpp"
 #include "time/simulation_keys.hpp"
 
 namespace vesicle {
@@ -115,16 +115,25 @@ constexpr Real kMaxNodeSpacingPerEps = 1.25;
 
 }  // namespace
 
-std::optional<std::string> interface_resolution_note(const ModelParameters& m,
-                                                     const SurfaceMeshData& surface) {
+std::optional<std::string> interface_resolution_note(const Simulation& simulation) {
+  const ModelParameters& m = simulation.settings().model;
   if (!m.has_phase_field()) return std::nullopt;
-  const Real spacing = mesh_quality(surface.mesh, surface.nodes).max_edge_length / 2;
+  // Where the interface is (a P2 node with |phi| < 0.9), else anywhere.
+  const TriangleMesh& mesh = simulation.surface().mesh();
+  const std::vector<bool> band = interface_band(mesh, simulation.fields().phi, 0.1, 0);
+  const std::vector<Real> h = element_sizes(mesh, simulation.surface().geometry().nodes());
+  const bool has_band = std::find(band.begin(), band.end(), true) != band.end();
+  Real spacing = 0;
+  for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    if (band[t] || !has_band) spacing = std::max(spacing, h[t] / 2);
+  }
   if (spacing <= kMaxNodeSpacingPerEps * m.eps) return std::nullopt;
   return fmt::format(
-      "note: the P2 node spacing h/2 = {:.3g} is {:.2g} eps (eps = {}): the interface is "
+      "note: the P2 node spacing h/2 = {:.3g} {} is {:.2g} eps (eps = {}): the interface is "
       "under-resolved, which slows the flow (critical times come out late); resolved needs "
-      "h/2 <= {} eps, e.g. a finer level (docs/validation.md section 4)",
-      spacing, spacing / m.eps, m.eps, kMaxNodeSpacingPerEps);
+      "h/2 <= {} eps, e.g. a finer level or adapt (docs/validation.md section 4)",
+      spacing, has_band ? "at the interface" : "of the mesh", spacing / m.eps, m.eps,
+      kMaxNodeSpacingPerEps);
 }
 
 const std::vector<std::string>& SimulationRun::restart_keys() {
@@ -152,12 +161,10 @@ std::unique_ptr<SimulationRun> SimulationRun::start(Config config,
   std::unique_ptr<SimulationRun> run(
       new SimulationRun(std::move(config), std::move(surface), directory));
   SimulationSetup& setup = run->setup_;
-  if (auto note = interface_resolution_note(setup.settings.model, setup.surface)) {
-    notify(notice, *note);
-  }
   run->simulation_ = std::make_unique<Simulation>(std::move(setup.surface), setup.settings);
   run->controller_ = std::make_unique<TimeStepController>(setup.time_step);
   run->simulation_->initialize();
+  if (auto note = interface_resolution_note(*run->simulation_)) notify(notice, *note);
   if (!directory.empty()) {
     run->output_ = std::make_unique<SimulationOutput>(directory, setup.output_interval);
     run->output_->record(*run->simulation_);
@@ -179,14 +186,16 @@ std::unique_ptr<SimulationRun> SimulationRun::restart(const fs::path& directory,
   std::unique_ptr<SimulationRun> run(new SimulationRun(
       restart_config(checkpoint, path, overrides), std::move(surface), directory));
   SimulationSetup& setup = run->setup_;
-  if (auto note = interface_resolution_note(setup.settings.model, setup.surface)) {
-    notify(notice, *note);
-  }
   run->simulation_ = std::make_unique<Simulation>(std::move(setup.surface), setup.settings);
   run->controller_ = std::make_unique<TimeStepController>(setup.time_step);
   Simulation& simulation = *run->simulation_;
+  if (!checkpoint.bisection_history.empty()) {
+    simulation.restore_mesh(checkpoint.bisection_history, checkpoint.state.nodes,
+                            "checkpoint '" + path.string() + "'");
+  }
   check_checkpoint_mesh(checkpoint, simulation.surface().mesh(), directory);
   simulation.restore(checkpoint.state);
+  if (auto note = interface_resolution_note(simulation)) notify(notice, *note);
   run->controller_->restore(checkpoint.controller);
   run->restarted_from_ = path;
   run->restarted_at_step_ = checkpoint.state.step;

@@ -89,9 +89,9 @@ class SimulationRun {
   bool stopped_ = false;  // run() ended; the next step starts with fresh solvers
 };
 
-/// The note on stderr when the P2 node spacing h/2 of the surface exceeds 1.25 eps (the
-/// interface is under-resolved, which slows the flow), or nothing.
-std::optional<std::string> interface_resolution_note(const ModelParameters& model,
-                                                     const SurfaceMeshData& surface);
+/// The note on stderr when the P2 node spacing h/2 where the interface is (the largest over the
+/// triangles with a P2 node where |phi| < 0.9; the whole mesh if there is none) exceeds 1.25 eps:
+/// the interface is under-resolved, which slows the flow. Or nothing.
+std::optional<std::string> interface_resolution_note(const Simulation& simulation);
 
 }  // namespace vesicle

@@ -88,6 +88,19 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
   s.relax_max_iterations = static_cast<int>(c.get_int("pre_relax_steps"));
   s.relax_tolerance = c.get_real("pre_relax_tol");
   s.min_angle_limit = c.get_real("min_angle_limit");
+  if (c.get_bool("adapt")) {
+    MeshAdaptationSettings a;
+    a.interval = static_cast<int>(c.get_int("adapt_interval"));
+    MarkingParameters& mark = a.marking;
+    mark.delta = c.get_real("adapt_band_delta");
+    mark.buffer_layers = static_cast<int>(c.get_int("adapt_buffer_layers"));
+    // h_T is a vertex edge, twice the P2 node spacing.
+    mark.interface_h = 2 * c.get_real("adapt_interface_spacing") * m.eps;
+    mark.curvature_bound = c.get_real("adapt_curvature_bound");
+    mark.max_generation = 2 * static_cast<int>(c.get_int("adapt_max_level") - c.get_int("level"));
+    mark.min_angle_degrees = c.get_real("adapt_swap_angle");
+    s.adaptation = a;
+  }
 
   TimeStepSettings& ts = setup.time_step;
   ts.adaptive = c.get_bool("adaptive_tau");

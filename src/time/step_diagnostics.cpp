@@ -11,6 +11,7 @@
 #include "mesh/mesh_quality.hpp"
 #include "models/energies.hpp"
 #include "models/rigid_motion.hpp"
+#include "models/surface_flow_step.hpp"
 
 namespace vesicle {
 
@@ -34,10 +35,13 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
   f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
   f("H_mean_phase_plus", d.H_mean_phase_plus), f("min_angle", d.min_angle);
+  f("triangles", d.triangles), f("flow_unknowns", d.flow_unknowns);
+  f("adapt_energy_jump", d.adapt_energy_jump);
   f("ch_iterations", d.ch_iterations), f("flow_iterations", d.flow_iterations);
   f("ch_assembly_s", d.ch_assembly_s), f("ch_solve_s", d.ch_solve_s);
   f("flow_assembly_s", d.flow_assembly_s), f("flow_solve_s", d.flow_solve_s);
   f("geometry_s", d.geometry_s), f("measure_s", d.measure_s), f("step_s", d.step_s);
+  f("adapt_s", d.adapt_s);
 }
 }  // namespace
 
@@ -124,6 +128,8 @@ void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
     d.H_min = d.H_max = 0;
   }
   d.min_angle = mesh_quality(geometry.mesh(), geometry.nodes()).min_angle_degrees;
+  d.triangles = geometry.mesh().n_triangles();
+  d.flow_unknowns = SurfaceFlowStep::system_size(geometry.mesh(), parameters);
 }
 
 void measure_dissipation(const SurfaceGeometry& geometry, const SurfaceFields& fields,

@@ -48,11 +48,17 @@ struct StepDiagnostics {
   Real H_int_phase_minus = 0, H_int_phase_plus = 0;    ///< int_{phi<0} H_h, int_{phi>0} H_h
   Real H_mean_phase_minus = 0, H_mean_phase_plus = 0;  ///< the same divided by the phase areas
   Real min_angle = 0;        ///< smallest angle of the vertex triangulation, degrees
+  Index triangles = 0;       ///< of the triangulation of S^n
+  Index flow_unknowns = 0;   ///< of the flow system on it (SurfaceFlowStep::system_size)
+  /// Mesh adaptation before step n (MODEL.md 8): E_total after it minus E_total^{n-1} (0 if the
+  /// mesh was not changed). r^n is measured from the adapted mesh's energy.
+  Real adapt_energy_jump = 0;
   int ch_iterations = 0, flow_iterations = 0;
   /// Wall times: the two assemblies and solves, the geometry update after the move (nodes and
-  /// B_h), the diagnostics of the new state, and the whole step.
+  /// B_h), the diagnostics of the new state, the whole step, and the mesh adaptation before it
+  /// (not part of step_s).
   Real ch_assembly_s = 0, ch_solve_s = 0, flow_assembly_s = 0, flow_solve_s = 0;
-  Real geometry_s = 0, measure_s = 0, step_s = 0;
+  Real geometry_s = 0, measure_s = 0, step_s = 0, adapt_s = 0;
 
   static std::vector<std::string> columns();
   std::vector<double> values() const;
@@ -61,7 +67,7 @@ struct StepDiagnostics {
 };
 
 /// Fills the quantities of `d` that live on the surface S^n: energies, area, volume, phi
-/// integral, momentum, K, H, tr B - H, per-phase curvature, minimum angle.
+/// integral, momentum, K, H, tr B - H, per-phase curvature, minimum angle, mesh size.
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
                    const SurfaceFields& fields, const ModelParameters& parameters,
                    StepDiagnostics& d);

@@ -41,8 +41,9 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
   Verdict verdict;
   if (!s.adaptive) {
     state_.tau = s.tau;
-  } else if (state_.previous_tau == 0) {
-    state_.tau = tau;  // nothing to extrapolate from yet
+  } else if (state_.previous_tau == 0 || state_.previous_dphi.size() != dphi.size() ||
+             state_.previous_du.size() != du.size()) {
+    state_.tau = tau;  // nothing to extrapolate from yet, or from another mesh (adaptation)
   } else {
     const Real r = tau / state_.previous_tau;
     const Real defect = std::max(extrapolation_defect(dphi, state_.previous_dphi, r),

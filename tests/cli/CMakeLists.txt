@@ -296,6 +296,14 @@ vesicle_cli_test(cli_bad_tau_exceeds_t_end
   ARGS run --output bad_input_run --set tau=0.05 --set t_end=0.01
   EXIT 1 ONE_LINE_STDERR
   STDERR "^vesicle: error: the time step must not exceed the end time: tau = 0\\.05 \\(--set tau=0\\.05\\), t_end = 0\\.01 \\(--set t_end=0\\.01\\)\n$")
+vesicle_cli_test(cli_bad_adapt_max_level
+  ARGS run --output bad_input_run --set adapt=true --set level=3 --set adapt_max_level=3
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: adapt_max_level must exceed the base mesh's level: adapt_max_level = 3 \\(--set adapt_max_level=3\\), level = 3 \\(--set level=3\\)\n$")
+vesicle_cli_test(cli_bad_adapt_interval
+  ARGS run --output bad_input_run --set adapt=true --set adapt_interval=0
+  EXIT 1 ONE_LINE_STDERR
+  STDERR "^vesicle: error: --set adapt_interval=0: key 'adapt_interval' = 0 is out of range: expected >= 1\n$")
 vesicle_cli_test(cli_bad_t_end_exceeds_t_max
   ARGS run --output bad_input_run --set t_end=600
   EXIT 1 ONE_LINE_STDERR
@@ -395,7 +403,7 @@ set(tools_example ${PROJECT_SOURCE_DIR}/examples/paper/phi0_Re3_k0.02.toml)
 # Level 2 does not resolve eps = 0.02 (h/2 = 0.162): the run says so on stderr.
 vesicle_cli_test(cli_tools_run
   STDOUT "stopped: max_steps at t = .* after 4 steps"
-  STDERR "^vesicle: note: the P2 node spacing h/2 = 0\\.162 is 8\\.1 eps \\(eps = 0\\.02\\): the interface is under-resolved"
+  STDERR "^vesicle: note: the P2 node spacing h/2 = 0\\.162 at the interface is 8\\.1 eps \\(eps = 0\\.02\\): the interface is under-resolved"
   ARGS run ${tools_example} --output tools_run --overwrite
        --set level=2 --set max_steps=4 --set output_interval=2
   FIXTURES_SETUP cli_tools_run)

@@ -48,7 +48,8 @@ class CheckpointTest : public testing::TemporaryFolderTest {
     return run_simulation(simulation, *output, stop, controller, hooks);
   }
   // Runs 6 steps at once and 4 + 2 with a restart from the checkpoint file of step 4.
-  void expect_bitwise_restart(const SurfaceMeshData& surface, const SimulationSettings& s);
+  void expect_bitwise_restart(const SurfaceMeshData& surface, const SimulationSettings& s,
+                              const TimeStepSettings& time_step = adaptive());
 };
 
 void expect_same_state(const SimulationState& a, const SimulationState& b) {
@@ -70,39 +71,48 @@ void expect_same_state(const SimulationState& a, const SimulationState& b) {
 }
 
 void CheckpointTest::expect_bitwise_restart(const SurfaceMeshData& surface,
-                                            const SimulationSettings& s) {
+                                            const SimulationSettings& s,
+                                            const TimeStepSettings& time_step) {
   const auto full = folder_ / "full", part = folder_ / "part";
   Simulation a(surface, s);
-  TimeStepController ca(adaptive());
+  TimeStepController ca(time_step);
   EXPECT_EQ(run(a, ca, full, 6, true).reason, StopReason::max_steps);
 
   Simulation b(surface, s);
-  TimeStepController cb(adaptive());
+  TimeStepController cb(time_step);
   run(b, cb, part, 4, true);
   ASSERT_EQ(list_checkpoints(part).size(), 2u);  // steps 4 and 2: the last two kept
   const Checkpoint c = read_checkpoint(list_checkpoints(part).front());
   EXPECT_EQ(c.state.step, 4);
   Simulation restarted(surface, s);
+  if (!c.bisection_history.empty()) {
+    restarted.restore_mesh(c.bisection_history, c.state.nodes, "checkpoint of step 4");
+  }
   check_checkpoint_mesh(c, restarted.surface().mesh(), part);
   restarted.restore(c.state);
-  TimeStepController cr(adaptive());
+  TimeStepController cr(time_step);
   cr.restore(c.controller);
   run(restarted, cr, part, 6, false);
 
   expect_same_state(a.state(), restarted.state());
   EXPECT_EQ(ca.tau(), cr.tau());
-  EXPECT_NE(a.diagnostics().tau, 0.01);  // the controller did change tau on the way
-  // The diagnostics files agree except for the wall-time columns.
+  if (time_step.adaptive) EXPECT_NE(a.diagnostics().tau, 0.01);  // the controller changed tau
+  // The diagnostics files agree except for the wall-time columns (named *_s).
   const auto strip_times = [](const std::string& csv) {
     std::string out, line;
     std::istringstream in(csv);
+    std::vector<bool> wall_time;
     while (std::getline(in, line)) {
       std::vector<std::string> cells;
       std::string cell;
       std::istringstream l(line);
       while (std::getline(l, cell, ',')) cells.push_back(cell);
-      cells.resize(cells.size() - 7);  // ch_assembly_s ... step_s: wall times
-      for (const std::string& x : cells) out += x + ",";
+      if (wall_time.empty()) {
+        for (const std::string& name : cells) wall_time.push_back(name.ends_with("_s"));
+      }
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (!wall_time[k]) out += cells[k] + ",";
+      }
       out += "\n";
     }
     return out;
@@ -126,6 +136,35 @@ TEST_F(CheckpointTest, RestartWithTheVolumeConstraintIsBitwiseTheUninterruptedRu
 }
 
 // The PI rule carries its previous error estimate through the checkpoint.
+// A level-1 sphere rotating at 8 rad/s with phi0 (eps 0.1) and the band to generation 2: the mesh
+// changes before steps 3 to 6 (200 -> 308 triangles); the checkpoint of step 4 holds the mesh
+// of two adaptations, the restarted run makes the next two.
+TEST_F(CheckpointTest, RestartAcrossMeshAdaptationsIsBitwiseTheUninterruptedRun) {
+  SimulationSettings s = settings();
+  s.model.eps = 0.1;
+  s.alpha = 1.0 / (std::sqrt(2.0) * s.model.eps);
+  s.model.redistribution = MeshRedistribution::incremental;
+  s.initial_rotation = 8;
+  s.relax_max_iterations = 10;
+  MeshAdaptationSettings a;
+  a.interval = 2;
+  a.marking.buffer_layers = 0;
+  a.marking.interface_h = 0.1;
+  a.marking.curvature_bound = 1;
+  a.marking.max_generation = 2;
+  s.adaptation = a;
+  Simulation probe(make_icosphere(1), s);
+  const Index initial = probe.initialize().triangles;
+  // A fixed step: the adaptive one follows the rotation with steps of 1e-4.
+  TimeStepSettings fixed;
+  fixed.tau = 0.02;
+  expect_bitwise_restart(make_icosphere(1), s, fixed);
+  // The restart did cross adaptations: the mesh of step 6 is not the initial one.
+  const Checkpoint last = read_checkpoint(list_checkpoints(folder_ / "part").front());
+  EXPECT_NE(static_cast<Index>(last.triangles.size() / 3), initial);
+  EXPECT_FALSE(last.bisection_history.empty());
+}
+
 TEST_F(CheckpointTest, RestartWithThePiRuleIsBitwiseTheUninterruptedRun) {
   TimeStepSettings pi = adaptive();
   pi.rule = StepSizeRule::pi;

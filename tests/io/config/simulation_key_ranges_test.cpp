@@ -81,6 +81,16 @@ const std::vector<RangeCase>& range_cases() {
       {"quadrature_degree", "18", "in [1, 17]", "17"},
       {"pre_relax_steps", "-1", ">= 0", "0"},
       {"pre_relax_tol", "0", "> 0", "1e-9"},
+      {"adapt_max_level", "0", "in [1, 12]", "1"},
+      {"adapt_max_level", "13", "in [1, 12]", "12"},
+      {"adapt_interval", "0", ">= 1", "1"},
+      {"adapt_interface_spacing", "0", "> 0", "1e-9"},
+      {"adapt_band_delta", "0", "in (0, 1)", "1e-9"},
+      {"adapt_band_delta", "1", "in (0, 1)", "0.999"},
+      {"adapt_buffer_layers", "-1", ">= 0", "0"},
+      {"adapt_curvature_bound", "0", "> 0", "1e-9"},
+      {"adapt_swap_angle", "-1", "in [0, 60]", "0"},
+      {"adapt_swap_angle", "61", "in [0, 60]", "60"},
   };
   return cases;
 }
