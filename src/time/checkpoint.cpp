@@ -73,6 +73,7 @@ Checkpoint read_checkpoint(const fs::path& path) {
     c.controller.previous_error = file.real("controller_previous_error");
   }
   if (file.has("wall_s")) c.wall_s = file.real("wall_s");
+  if (file.has("equilibrium_since")) c.equilibrium_since = file.real("equilibrium_since");
   return c;
 }
 
@@ -118,7 +119,8 @@ CheckpointWriter::CheckpointWriter(fs::path run_directory, std::string config, i
 }
 
 fs::path CheckpointWriter::write(const Simulation& simulation,
-                                 const TimeStepController& controller) {
+                                 const TimeStepController& controller,
+                                 std::optional<Real> equilibrium_since) {
   const SimulationState s = simulation.state();
   RecordFile file;
   file.set_text("version", version);
@@ -155,6 +157,9 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_reals("controller_previous_du", c.previous_du);
   file.set_reals("controller_previous_error", Eigen::MatrixXd::Constant(1, 1, c.previous_error));
   file.set_reals("wall_s", Eigen::MatrixXd::Constant(1, 1, wall_s()));
+  if (equilibrium_since) {
+    file.set_reals("equilibrium_since", Eigen::MatrixXd::Constant(1, 1, *equilibrium_since));
+  }
   const fs::path path =
       directory_ / "checkpoints" / fmt::format("checkpoint_{:06d}.vckp", s.step);
   file.write(path);

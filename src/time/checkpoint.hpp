@@ -2,6 +2,7 @@
 // Checkpoints: everything a run needs to continue bitwise where it stopped (docs/checkpoints.md).
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct Checkpoint {
   /// With mesh adaptation: the refinement history (NewestVertexBisection::history), whose leaf
   /// mesh the state lives on; empty otherwise.
   std::vector<std::int64_t> bisection_history;
+  /// RunLoop::equilibrium_since() at the checkpoint (none in checkpoints before the window).
+  std::optional<Real> equilibrium_since;
   /// Wall time of the run up to this checkpoint, summed over the processes that continued it
   /// (0 in checkpoints written before vesicle recorded it).
   Real wall_s = 0;
@@ -49,7 +52,8 @@ class CheckpointWriter {
   int interval() const { return interval_; }
   /// Writes the checkpoint of the simulation's current step (atomically: a kill leaves the
   /// previous checkpoints intact), then removes all but the newest `keep`.
-  std::filesystem::path write(const Simulation& simulation, const TimeStepController& controller);
+  std::filesystem::path write(const Simulation& simulation, const TimeStepController& controller,
+                              std::optional<Real> equilibrium_since = std::nullopt);
 
  private:
   std::filesystem::path directory_;

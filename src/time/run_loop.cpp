@@ -101,6 +101,7 @@ std::optional<StopReason> RunLoop::step() {
     return StopReason::failure;
   }
   const Real E_previous = simulation_.diagnostics().E_total;
+  const Real t_previous = simulation_.time();
   if (!advance(simulation_, controller_, criteria_.t_end, hooks_, result_)) {
     return StopReason::failure;
   }
@@ -113,12 +114,17 @@ std::optional<StopReason> RunLoop::step() {
   }
   if (d.E_K < criteria_.kinetic_tolerance &&
       std::abs(d.E_total - E_previous) / d.tau < criteria_.energy_rate_tolerance) {
-    return StopReason::equilibrium;
+    if (!equilibrium_since_) equilibrium_since_ = t_previous;
+    // The window is measured up to round-off of the accumulated time.
+    const Real window = criteria_.equilibrium_window - 1e-9 * d.tau;
+    if (d.t - *equilibrium_since_ >= window) return StopReason::equilibrium;
+  } else {
+    equilibrium_since_.reset();
   }
   CheckpointWriter* checkpoints = hooks_.checkpoints;
   if (checkpoints && checkpoints->interval() > 0 &&
       simulation_.step_count() % checkpoints->interval() == 0) {
-    checkpoints->write(simulation_, controller_);
+    checkpoints->write(simulation_, controller_, equilibrium_since_);
     checkpointed_step_ = simulation_.step_count();
     simulation_.refresh_solvers();
   }
@@ -129,7 +135,7 @@ const RunResult& RunLoop::finish(StopReason reason) {
   result_.reason = reason;
   if (output_ && simulation_.step_count() > 0) output_->record_fields_if_missing(simulation_);
   if (hooks_.checkpoints && simulation_.step_count() != checkpointed_step_) {
-    hooks_.checkpoints->write(simulation_, controller_);
+    hooks_.checkpoints->write(simulation_, controller_, equilibrium_since_);
     checkpointed_step_ = simulation_.step_count();
   }
   result_.wall_seconds = seconds_since(start_);

@@ -17,7 +17,10 @@ struct StopCriteria {
   Index max_steps = 0;            ///< stop after this many steps, 0 = no limit ("max_steps")
   Real K0 = -10;                  ///< critical time: first t with min K < K0 ("critical_time")
   Real kinetic_tolerance = 1e-10; ///< equilibrium: E_K below this ...
-  Real energy_rate_tolerance = 1e-8;  ///< ... and |E^n - E^{n-1}| / tau below this
+  Real energy_rate_tolerance = 1e-8;  ///< ... and |E^n - E^{n-1}| / tau below this ...
+  /// ... in every step of the last window of this length (0: the last step alone): a single step
+  /// whose rate happens to be small does not stop a run whose energy still drifts
+  Real equilibrium_window = 1.0;
 };
 
 enum class StopReason { critical_time, equilibrium, end_time, max_steps, failure, interrupted };
@@ -82,6 +85,11 @@ class RunLoop {
   const StopCriteria& criteria() const { return criteria_; }
   /// The hooks; a driver may change them between steps.
   RunHooks& hooks() { return hooks_; }
+  /// The time at which the steps that satisfy the equilibrium rule's tolerances without a break
+  /// began (t^{n-1} of the first), if the last step satisfied them: what a checkpoint keeps so
+  /// that a restarted run stops where the uninterrupted one does.
+  std::optional<Real> equilibrium_since() const { return equilibrium_since_; }
+  void restore_equilibrium_since(std::optional<Real> t) { equilibrium_since_ = t; }
 
  private:
   Simulation& simulation_;
@@ -92,6 +100,7 @@ class RunLoop {
   RunResult result_;
   Clock::time_point start_;
   Index checkpointed_step_ = -1;  // the stop needs no second checkpoint of the same step
+  std::optional<Real> equilibrium_since_;
 };
 
 /// Runs from the simulation's current state until a stopping rule fires, recording every

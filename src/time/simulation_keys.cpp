@@ -62,6 +62,7 @@ ConfigSchema make_simulation_schema() {
   s.declare_real   ("K0",          -10.0, R::less_than(0),     "1", "critical Gaussian curvature: stop at the critical time T = first t with min K < K0");
   s.declare_real   ("equilibrium_kinetic_tol",     1e-8, R::at_least(0), "1", "equilibrium when E_K is below this and the energy rate below equilibrium_energy_rate_tol; 0 = never");
   s.declare_real   ("equilibrium_energy_rate_tol", 1e-7, R::at_least(0), "1", "equilibrium when |d E_total / dt| is below this and E_K below equilibrium_kinetic_tol; 0 = never");
+  s.declare_real   ("equilibrium_window", 1.0, R::at_least(0), "1", "equilibrium only when both tolerances hold in every step of the last window of this length, so that one step whose energy rate happens to be small does not stop a drifting run; 0 = the last step alone");
   s.declare_real   ("t_max",       500.0, R::greater_than(0),  "1", "time cap of a run without critical time (T = infinity is then reported)");
 
   s.begin_group("time step control");

@@ -139,6 +139,7 @@ std::optional<std::string> interface_resolution_note(const Simulation& simulatio
 const std::vector<std::string>& SimulationRun::restart_keys() {
   static const std::vector<std::string> keys = {
       "K0", "checkpoint_interval", "equilibrium_energy_rate_tol", "equilibrium_kinetic_tol",
+      "equilibrium_window",
       "max_retries", "max_steps", "output_interval", "t_end", "t_max"};
   return keys;
 }
@@ -215,6 +216,7 @@ std::unique_ptr<SimulationRun> SimulationRun::restart(const fs::path& directory,
   hooks.checkpoints = run->checkpoints_.get();
   run->loop_ = std::make_unique<RunLoop>(simulation, run->output_.get(), setup.stop,
                                          *run->controller_, hooks);
+  run->loop_->restore_equilibrium_since(checkpoint.equilibrium_since);
   return run;
 }
 

@@ -119,6 +119,7 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
   stop.K0 = c.get_real("K0");
   stop.kinetic_tolerance = c.get_real("equilibrium_kinetic_tol");
   stop.energy_rate_tolerance = c.get_real("equilibrium_energy_rate_tol");
+  stop.equilibrium_window = c.get_real("equilibrium_window");
   return setup;
 }
 

@@ -205,6 +205,19 @@ TEST_F(CheckpointTest, RestartAtTheStopSnapshotDoesNotWriteItAgain) {
   }
 }
 
+// The start of the equilibrium rule's window goes through a checkpoint, bitwise, and a
+// checkpoint without one reads back without one.
+TEST_F(CheckpointTest, EquilibriumWindowStartIsKept) {
+  Simulation a(make_icosphere(1), settings());
+  a.initialize();
+  CheckpointWriter writer(folder_, "config = 'test'\n", 0, Clock::now(), 0, 2);
+  const TimeStepController controller(adaptive());
+  const Real since = 0.1 * 3;
+  EXPECT_EQ(read_checkpoint(writer.write(a, controller, since)).equilibrium_since, since);
+  a.step();
+  EXPECT_FALSE(read_checkpoint(writer.write(a, controller)).equilibrium_since.has_value());
+}
+
 TEST_F(CheckpointTest, CheckpointOfAnotherMeshIsRefused) {
   Simulation a(make_icosphere(1), settings());
   TimeStepController ca(adaptive());

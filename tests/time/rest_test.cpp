@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "run_fixtures.hpp"
 #include "time/run_loop.hpp"
@@ -70,8 +71,14 @@ TEST(Rest, TheSphereAtRestKeepsItsNodesAndItsEnergy) {
   EXPECT_GT(balance.energy_change, 1e-9);
 }
 
-// With the default tolerances of the equilibrium rule the run stops there, before t_end.
-TEST(Rest, TheSphereAtRestStopsAtEquilibrium) {
+// The time at which a run with the default tolerances of the equilibrium rule and this window
+// stops at equilibrium (t_end if it does not), and the step at which the tolerances began to hold.
+struct EquilibriumStop {
+  RunResult result;
+  Real t = 0;
+  std::optional<Real> since;
+};
+EquilibriumStop stop_at_equilibrium(Real window) {
   Simulation simulation(make_icosphere(1), sphere_at_rest(MeshRedistribution::incremental));
   simulation.initialize();
   TimeStepSettings t;
@@ -81,10 +88,25 @@ TEST(Rest, TheSphereAtRestStopsAtEquilibrium) {
   stop.t_end = kTau * kSteps;
   stop.kinetic_tolerance = 1e-8;
   stop.energy_rate_tolerance = 1e-7;
+  stop.equilibrium_window = window;
   RunLoop loop(simulation, nullptr, stop, controller);
   const RunResult r = loop.run();
-  EXPECT_EQ(r.reason, StopReason::equilibrium) << to_string(r.reason);
-  EXPECT_LT(simulation.time(), stop.t_end);
+  return {r, simulation.time(), loop.equilibrium_since()};
+}
+
+// The run stops there, before t_end; with a window, exactly the window after the first step of
+// the tolerances (they hold from there on: the energy is constant to 1e-14).
+TEST(Rest, TheSphereAtRestStopsAtEquilibriumAfterTheWindow) {
+  const EquilibriumStop at_once = stop_at_equilibrium(0);
+  EXPECT_EQ(at_once.result.reason, StopReason::equilibrium) << to_string(at_once.result.reason);
+  EXPECT_LT(at_once.t, kTau * kSteps);
+  ASSERT_TRUE(at_once.since.has_value());
+  EXPECT_EQ(*at_once.since, at_once.t - kTau);
+  const EquilibriumStop windowed = stop_at_equilibrium(3.0);
+  EXPECT_EQ(windowed.result.reason, StopReason::equilibrium)
+      << to_string(windowed.result.reason);
+  EXPECT_EQ(windowed.since, at_once.since);
+  EXPECT_NEAR(windowed.t, *at_once.since + 3.0, 1e-9);
 }
 
 }  // namespace

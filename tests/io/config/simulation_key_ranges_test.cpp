@@ -68,6 +68,7 @@ const std::vector<RangeCase>& range_cases() {
       {"K0", "10", "< 0", "-1e-9"},
       {"equilibrium_kinetic_tol", "-1e-8", ">= 0", "0"},
       {"equilibrium_energy_rate_tol", "-1e-7", ">= 0", "0"},
+      {"equilibrium_window", "-1", ">= 0", "0"},
       {"t_max", "0", "> 0", "1e-9"},
       {"tau_tolerance", "0", "> 0", "1e-9"},
       {"tau_min", "0", "> 0", "1e-9"},
