@@ -1,6 +1,7 @@
 #pragma once
-// A block sparse matrix whose pattern is built once per mesh from the block couplings of a
-// BlockLayout; afterwards only values change (connectivity never changes while the surface moves).
+// A block sparse matrix whose pattern is built once per mesh connectivity from the block
+// couplings of a BlockLayout; afterwards only values change (moving the surface keeps the
+// connectivity; a topology change needs a new matrix).
 #include <vector>
 
 #include "common/error.hpp"
@@ -24,21 +25,36 @@ std::vector<BlockCoupling> all_components(const BlockLayout& layout, Index row_f
 std::vector<BlockCoupling> diagonal_components(const BlockLayout& layout, Index row_field,
                                                Index col_field);
 
+/// Dense element matrix and vector in the element numbering of a BlockLayout
+/// (BlockLayout::element_offset): element_size() rows (and columns).
+using ElementMatrix = Eigen::MatrixXd;
+using ElementVector = Eigen::VectorXd;
+
 /// Square sparse matrix (layout.size() x layout.size()) with a fixed pattern: the union over
-/// all elements of the element couplings of the given blocks.
+/// all elements of the element couplings of the given blocks. With the pattern it computes,
+/// once, where every entry of every element's coupled blocks lands in the value array, so an
+/// element scatters by plain indexing. Pattern and positions belong to the connectivity of the
+/// mesh: after a topology change build a new SystemMatrix (the steps rebuild theirs with their
+/// layout when the surface's topology revision changes).
 class SystemMatrix {
  public:
-  SystemMatrix(const BlockLayout& layout, const std::vector<BlockCoupling>& couplings);
+  SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling> couplings);
 
   const BlockLayout& layout() const { return *layout_; }
+  const std::vector<BlockCoupling>& couplings() const { return couplings_; }
   const SparseMatrix& matrix() const { return matrix_; }
   SparseMatrix& matrix() { return matrix_; }
   /// Zeroes all values, keeping the pattern.
   void set_zero();
 
+  /// Adds the coupled blocks of the element matrix L of element t (layout().element_size()
+  /// square, element numbering of the layout); entries of L outside the couplings are ignored.
+  /// Elements that share no DoF may be added concurrently.
+  void add_element(Index t, const ElementMatrix& L);
+
   /// Adds the element matrix `local` (rows: local DoFs of the row field's space on element t,
-  /// columns: those of the column field's space) into block (row_field, rc) x (col_field, cc).
-  /// The block must be one of the couplings given on construction (checked in debug builds).
+  /// columns: those of the column field's space) into block (row_field, rc) x (col_field, cc),
+  /// which must be one of the couplings (throws vesicle::Error otherwise).
   template <class LocalMatrix>
   void add(Index t, Index row_field, int rc, Index col_field, int cc, const LocalMatrix& local);
 
@@ -46,27 +62,41 @@ class SystemMatrix {
   Index find(Index row, Index col) const;
 
  private:
+  Index coupling_index(Index row_field, int rc, Index col_field, int cc) const;
+  // Adds local(i, j) for the local DoFs (i, j) of coupling b on element t.
+  template <class LocalMatrix>
+  void add_block(Index t, std::size_t b, const LocalMatrix& local);
+
   const BlockLayout* layout_;
+  std::vector<BlockCoupling> couplings_;
   SparseMatrix matrix_;
+  // Value positions: element t, coupling b, local (i, j) at
+  // positions_[t * entries_per_element_ + block_start_[b] + j * rows + i].
+  std::vector<int> block_start_;
+  Index entries_per_element_ = 0;
+  std::vector<Index> positions_;
 };
+
+/// Adds the element vector r of element t (layout.element_size() entries, element numbering)
+/// into the global vector b (layout.size() entries).
+void add_element_vector(VecX& b, const BlockLayout& layout, Index t, const ElementVector& r);
+
+template <class LocalMatrix>
+void SystemMatrix::add_block(Index t, std::size_t b, const LocalMatrix& local) {
+  const int nr = layout_->field(couplings_[b].row_field).space->dofs_per_element();
+  const int nc = layout_->field(couplings_[b].col_field).space->dofs_per_element();
+  const Index* position = positions_.data() +
+                          static_cast<std::size_t>(t) * entries_per_element_ + block_start_[b];
+  double* values = matrix_.valuePtr();
+  for (int j = 0; j < nc; ++j) {
+    for (int i = 0; i < nr; ++i) values[*position++] += local(i, j);
+  }
+}
 
 template <class LocalMatrix>
 void SystemMatrix::add(Index t, Index row_field, int rc, Index col_field, int cc,
                        const LocalMatrix& local) {
-  const ScalarSpace& rs = *layout_->field(row_field).space;
-  const ScalarSpace& cs = *layout_->field(col_field).space;
-  const auto rd = rs.element_dofs(t);
-  const auto cd = cs.element_dofs(t);
-  const Index r0 = layout_->offset(row_field, rc);
-  const Index c0 = layout_->offset(col_field, cc);
-  double* values = matrix_.valuePtr();
-  for (int j = 0; j < cs.dofs_per_element(); ++j) {
-    for (int i = 0; i < rs.dofs_per_element(); ++i) {
-      const Index k = find(r0 + rd[i], c0 + cd[j]);
-      VESICLE_ASSERT(k >= 0);
-      values[k] += local(i, j);
-    }
-  }
+  add_block(t, static_cast<std::size_t>(coupling_index(row_field, rc, col_field, cc)), local);
 }
 
 }  // namespace vesicle

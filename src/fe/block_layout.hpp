@@ -17,7 +17,9 @@ struct FieldBlock {
 
 /// Global numbering of a multi-field system. Fields are stacked in the order given; inside a
 /// vector field the components are stacked blockwise (all x DoFs, then all y, then all z), so a
-/// scalar operator times the identity is three copies of one scalar block.
+/// scalar operator times the identity is three copies of one scalar block. The element matrix
+/// of the system is numbered the same way with the element's local DoFs: for {u: P2 x 3,
+/// p: P1} component c of u takes rows 6 c .. 6 c + 5 and p rows 18 .. 20.
 class BlockLayout {
  public:
   explicit BlockLayout(std::vector<FieldBlock> fields);
@@ -36,9 +38,18 @@ class BlockLayout {
   Index field_size(Index f) const { return fields_[f].components * fields_[f].space->n_dofs(); }
   Index size() const { return offsets_.back(); }
 
+  /// First row of component c of field f in the element matrix (local DoF a of that component
+  /// is row element_offset(f, c) + a).
+  int element_offset(Index f, int c = 0) const {
+    return element_offsets_[f] + c * fields_[f].space->dofs_per_element();
+  }
+  /// Rows of the element matrix: the local DoFs of every field and component.
+  int element_size() const { return element_offsets_.back(); }
+
  private:
   std::vector<FieldBlock> fields_;
-  std::vector<Index> offsets_;  // n_fields + 1 entries
+  std::vector<Index> offsets_;          // n_fields + 1 entries
+  std::vector<int> element_offsets_;    // n_fields + 1 entries
 };
 
 }  // namespace vesicle

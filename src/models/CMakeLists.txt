@@ -4,8 +4,10 @@ add_library(vesicle_models STATIC
   surface_modification.cpp
   adaptation_marking.cpp
   shape_operator.cpp
+  flow_terms.cpp
   surface_flow_step.cpp
   bgn_defect.cpp
+  cahn_hilliard_terms.cpp
   cahn_hilliard_step.cpp
   energies.cpp
   rigid_motion.cpp

@@ -1,24 +1,15 @@
 #include "models/cahn_hilliard_step.hpp"
 
-
-
 #include "common/error.hpp"
 #include "common/stopwatch.hpp"
-#include "models/material_functions.hpp"
+#include "models/cahn_hilliard_terms.hpp"
 #include "models/surface_fields.hpp"
 
 namespace vesicle {
 
 namespace {
 
-
 constexpr Index kPhi = 0, kMu = 1;
-// Local numbering of the 12 x 12 element matrix: phi (a), mu (6 + a).
-constexpr int lphi(int a) { return a; }
-constexpr int lmu(int a) { return 6 + a; }
-
-using LocalMatrix = Eigen::Matrix<double, 12, 12>;
-using LocalVector = Eigen::Matrix<double, 12, 1>;
 
 std::vector<BlockCoupling> ch_couplings(const BlockLayout& layout) {
   std::vector<BlockCoupling> c;
@@ -74,63 +65,32 @@ void CahnHilliardStep::assemble(const VecX& phi_old, const VecX& H_old, const Ve
   const Real tau_m = tau * par.m;
   const bool bending = H_old.size() > 0;
   const bool flow = w.size() > 0;
-  const std::vector<BlockCoupling> couplings = ch_couplings(layout);
+  const int phi_rows = layout.element_offset(kPhi), mu_rows = layout.element_offset(kMu);
   matrix.set_zero();
   rhs_ = VecX::Zero(layout.size());
 
   for_each_element(surface_->coloring(), [&](Index t) {
-    LocalMatrix L = LocalMatrix::Zero();
-    LocalVector r = LocalVector::Zero();
+    ElementMatrix L = ElementMatrix::Zero(layout.element_size(), layout.element_size());
+    ElementVector r = ElementVector::Zero(layout.element_size());
     const auto dofs = p2.element_dofs(t);
-    const auto phi_e = element_values(phi_old, dofs);
-    Eigen::Matrix<double, 6, 1> H_e = Eigen::Matrix<double, 6, 1>::Zero();
-    if (bending) H_e = element_values(H_old, dofs);
-    Eigen::Matrix<double, 6, 3> w_e = Eigen::Matrix<double, 6, 3>::Zero();
-    if (flow) {
-      for (int a = 0; a < 6; ++a) {
-        for (int c = 0; c < 3; ++c) w_e(a, c) = w[c * n2 + dofs[a]];
-      }
-    }
+    const Vec6 phi_e = element_values(phi_old, dofs);
+    const Vec6 H_e = bending ? element_values(H_old, dofs) : Vec6::Zero();
+    const Eigen::Matrix<double, 6, 3> w_e =
+        flow ? element_vectors(w, n2, dofs) : Eigen::Matrix<double, 6, 3>::Zero();
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const QuadraturePointGeometry& g = geometry.at(t, q);
-      const Eigen::Matrix<double, 6, 1>& N = geometry.tables().p2_values[q];
-      const auto& G = g.grad_p2;
-      const Real JxW = g.JxW;
-      const Real phi = N.dot(phi_e);
-      const Vec3 wq = w_e.transpose() * N;
-      // Linearized double well: W'(phi) ~ -2 phi_old^3 + (3 phi_old^2 - 1) phi.
-      const Real reaction = (s / eps) * (3.0 * phi * phi - 1.0);
-      Real mu_source = (s / eps) * (-2.0 * phi * phi * phi);
+      const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
+      const Real phi = x.N.dot(phi_e);
+      add_phase_transport(L, r, x, phi_rows, tau, w_e.transpose() * x.N, phi);
+      add_mobility(L, x, phi_rows, mu_rows, tau_m);
+      add_chemical_potential(L, x, mu_rows);
+      add_ginzburg_landau(L, r, x, mu_rows, phi_rows, s, eps, phi);
       if (bending) {
-        const Real H = N.dot(H_e);
-        const Real dH = H - par.H0.value(phi);
-        mu_source += 0.5 * par.k.derivative(phi) * dH * dH -
-                     par.k.value(phi) * par.H0.derivative(phi) * dH;
-      }
-      const Eigen::Matrix<double, 6, 1> w_grad = G.transpose() * wq;  // w . grad phi_b
-      for (int a = 0; a < 6; ++a) {
-        for (int b = 0; b < 6; ++b) {
-          const Real NN = JxW * N[a] * N[b];
-          const Real GG = JxW * G.col(a).dot(G.col(b));
-          // row psi_a: (phi, psi) + tau (w . grad phi, psi) + tau m (grad mu, grad psi)
-          L(lphi(a), lphi(b)) += NN + tau * JxW * N[a] * w_grad[b];
-          L(lphi(a), lmu(b)) += tau_m * GG;
-          // row xi_a: (mu, xi) - s eps (grad phi, grad xi) - (s/eps)(3 phi_old^2 - 1)(phi, xi)
-          L(lmu(a), lmu(b)) += NN;
-          L(lmu(a), lphi(b)) -= s * eps * GG + reaction * NN;
-        }
-        r[lphi(a)] += JxW * phi * N[a];
-        r[lmu(a)] += JxW * mu_source * N[a];
+        add_bending_potential(r, x, mu_rows, par.k.value(phi), par.k.derivative(phi),
+                              par.H0.value(phi), par.H0.derivative(phi), x.N.dot(H_e));
       }
     }
-    for (const BlockCoupling& c : couplings) {
-      matrix.add(t, c.row_field, 0, c.col_field, 0,
-                  L.block<6, 6>(6 * c.row_field, 6 * c.col_field));
-    }
-    for (int a = 0; a < 6; ++a) {
-      rhs_[layout.global(kPhi, 0, dofs[a])] += r[lphi(a)];
-      rhs_[layout.global(kMu, 0, dofs[a])] += r[lmu(a)];
-    }
+    matrix.add_element(t, L);
+    add_element_vector(rhs_, layout, t, r);
   });
 }
 

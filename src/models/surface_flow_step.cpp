@@ -9,79 +9,15 @@
 #include "geometry/nodal_normals.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "models/bgn_defect.hpp"
-#include "models/material_functions.hpp"
+#include "models/flow_terms.hpp"
 
 namespace vesicle {
 
 namespace {
 
-
 // Field indices of the two layouts.
 constexpr Index kU = 0, kP = 1, kH = 2, kY = 3;  // moving: u, p, H, Y
 constexpr Index kLambda = 2;                     // stationary: u, p, lambda
-
-// Local (element) numbering of the dense element matrix: u (i*6+a), p (c), H/lambda (b), Y.
-constexpr int lu(int i, int a) { return 6 * i + a; }
-constexpr int lp(int c) { return 18 + c; }
-constexpr int lh(int b) { return 21 + b; }
-constexpr int ly(int i, int a) { return 27 + 6 * i + a; }
-constexpr int kLocalMoving = 45;
-constexpr int kLocalStationary = 27;
-// The mesh-only system of relax_mesh: H (b), Y (6 + i*6 + a).
-constexpr int mh(int b) { return b; }
-constexpr int my(int i, int a) { return 6 + 6 * i + a; }
-
-using LocalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
-using Mat66 = Eigen::Matrix<double, 6, 6>;
-
-// The mesh equations (MODEL.md 3.3, last two lines) at one quadrature point:
-//   rows s_c: (Y.nu, s) - tau_u (u.nu, s)     rows Z_(a,i): (H nu, Z) + (grad_C Y, grad_C Z)
-//   rhs Z: -(grad_C X, grad_C Z) = -(P, grad_C Z) = -grad_S phi_a . e_i  (grad_C X = P exactly)
-template <class RowS, class RowZ, class ColH, class ColY>
-void add_mesh_equations(LocalMatrix& L, Eigen::VectorXd& r, const QuadraturePointGeometry& g,
-                        const Eigen::Matrix<double, 6, 1>& N, RowS row_s, RowZ row_z, ColH col_h,
-                        ColY col_y) {
-  const Real w = g.JxW;
-  for (int a = 0; a < 6; ++a) {
-    for (int b = 0; b < 6; ++b) {
-      const Real NN = w * N[a] * N[b];
-      const Real GG = w * g.grad_p2.col(a).dot(g.grad_p2.col(b));
-      for (int i = 0; i < 3; ++i) {
-        L(row_s(a), col_y(i, b)) += NN * g.nu[i];
-        L(row_z(i, a), col_h(b)) += NN * g.nu[i];
-        L(row_z(i, a), col_y(i, b)) += GG;
-      }
-    }
-    for (int i = 0; i < 3; ++i) r[row_z(i, a)] -= w * g.grad_p2(i, a);
-  }
-}
-
-void scatter(SystemMatrix& A, Index t, const std::vector<BlockCoupling>& couplings,
-             const std::vector<int>& field_start, const LocalMatrix& L) {
-  const BlockLayout& layout = A.layout();
-  for (const BlockCoupling& c : couplings) {
-    const int nr = layout.field(c.row_field).space->dofs_per_element();
-    const int nc = layout.field(c.col_field).space->dofs_per_element();
-    const int r0 = field_start[c.row_field] + c.row_component * nr;
-    const int c0 = field_start[c.col_field] + c.col_component * nc;
-    A.add(t, c.row_field, c.row_component, c.col_field, c.col_component,
-          L.block(r0, c0, nr, nc));
-  }
-}
-
-void scatter_rhs(VecX& rhs, const BlockLayout& layout, Index t,
-                 const std::vector<int>& field_start, const Eigen::VectorXd& r) {
-  for (Index f = 0; f < layout.n_fields(); ++f) {
-    const ScalarSpace& space = *layout.field(f).space;
-    const auto dofs = space.element_dofs(t);
-    for (int c = 0; c < layout.field(f).components; ++c) {
-      for (int a = 0; a < space.dofs_per_element(); ++a) {
-        rhs[layout.global(f, c, dofs[a])] +=
-            r[field_start[f] + c * space.dofs_per_element() + a];
-      }
-    }
-  }
-}
 
 std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving) {
   std::vector<BlockCoupling> c = all_components(layout, kU, kU);
@@ -114,8 +50,7 @@ SurfaceFlowStep::System::System(const TriangleMesh& mesh, bool moving)
     : p2(mesh, LagrangeOrder::P2),
       p1(mesh, LagrangeOrder::P1),
       layout(make_layout(p2, p1, moving)),
-      couplings(flow_couplings(layout, moving)),
-      matrix(layout, couplings) {}
+      matrix(layout, flow_couplings(layout, moving)) {}
 
 SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
                                  const ModelParameters& parameters,
@@ -158,115 +93,53 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
   const BlockLayout& layout = system_->layout;
   SystemMatrix& matrix = system_->matrix;
   const Index n2 = p2.n_dofs();
-  const Real tau = in.tau;
-  const Real s = par.s_tilde();
-  const Real eps = par.eps;
   const bool phase = par.has_phase_field();
   const bool gl = par.gl_normal_force && phase;
-  const std::vector<int> start = moving_ ? std::vector<int>{0, 18, 21, 27}
-                                         : std::vector<int>{0, 18, 21};
-  const int n_local = moving_ ? kLocalMoving : kLocalStationary;
+  // First rows of the fields in the element matrix (H or, on a stationary surface, lambda).
+  const int u = layout.element_offset(kU), p = layout.element_offset(kP);
+  const int H = moving_ ? layout.element_offset(kH) : -1;
+  const int Y = moving_ ? layout.element_offset(kY) : -1;
+  const int lambda = moving_ ? -1 : layout.element_offset(kLambda);
   matrix.set_zero();
   rhs_ = VecX::Zero(layout.size());
   p1_mass_ = VecX::Zero(p1.n_dofs());
 
   for_each_element(surface_->coloring(), [&](Index t) {
-    LocalMatrix L = LocalMatrix::Zero(n_local, n_local);
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(n_local);
+    ElementMatrix L = ElementMatrix::Zero(layout.element_size(), layout.element_size());
+    ElementVector r = ElementVector::Zero(layout.element_size());
     Eigen::Vector3d p1_local = Eigen::Vector3d::Zero();
     const auto dofs = p2.element_dofs(t);
-    const auto phi_e = element_values(*in.phi, dofs);
-    const auto mu_e = element_values(*in.mu, dofs);
-    const auto uold_e = element_vectors(*in.u_old, n2, dofs);
-    const auto w_e = element_vectors(*in.w, n2, dofs);
+    const Vec6 phi_e = element_values(*in.phi, dofs);
+    const Vec6 mu_e = element_values(*in.mu, dofs);
+    const Eigen::Matrix<double, 6, 3> uold_e = element_vectors(*in.u_old, n2, dofs);
+    const Eigen::Matrix<double, 6, 3> w_e = element_vectors(*in.w, n2, dofs);
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const QuadraturePointGeometry& g = geometry.at(t, q);
-      const Eigen::Matrix<double, 6, 1>& N = geometry.tables().p2_values[q];
-      const Eigen::Matrix<double, 3, 1>& N1 = geometry.tables().p1_values[q];
-      const auto& G = g.grad_p2;
-      const Real JxW = g.JxW;
-      const Mat3 P = g.P();
-      const Real phi = N.dot(phi_e);
-      const Vec3 grad_phi = G * phi_e;
-      const Real mu = N.dot(mu_e);
-      const Vec3 w = w_e.transpose() * N;
-      const Vec3 u_old = uold_e.transpose() * N;
-      const Mat3& Bm = B.at(t, q);
-      const Real k = par.k.value(phi), dk = par.k.derivative(phi);
-      const Real H0 = par.H0.value(phi), dH0 = par.H0.derivative(phi);
-      const Real trB = Bm.trace();
-      const Real beta = Bm.squaredNorm() - 0.5 * trB * (trB - H0);
-      const Real g_gl = 0.5 * eps * grad_phi.squaredNorm() + double_well(phi) / eps;
-      // f = k (H - H0) = k H + f0; grad f0 = -(H0 k' + k H0') grad phi.
-      const Real f0 = -k * H0;
-      const Vec3 grad_f0 = -(H0 * dk + k * dH0) * grad_phi;
-      const Real normal_rhs_density = gl ? -s * eps * grad_phi.dot(Bm * grad_phi) : 0.0;
-
-      // grad_S(v.nu) for v = phi_a e_i: nu_i grad phi_a - phi_a B e_i (geometric B of the map).
-      Eigen::Matrix<double, 3, 18> grad_vn;
-      for (int i = 0; i < 3; ++i) {
-        for (int a = 0; a < 6; ++a) {
-          grad_vn.col(lu(i, a)) = g.nu[i] * G.col(a) - N[a] * g.B.col(i);
-        }
-      }
-      // The scalar 6 x 6 operators of this point, each used by several component blocks.
-      const Eigen::Matrix<double, 6, 1> NJ = JxW * N;
-      const Mat66 NN = NJ * N.transpose();                   // JxW phi_a phi_b
-      const Mat66 GG = JxW * (G.transpose() * G);            // JxW grad phi_a . grad phi_b
-      // time derivative, friction, advection grad_w u (componentwise): the same for all i
-      const Mat66 uu_diagonal =
-          (1.0 / tau + par.gamma) * NN + NJ * (G.transpose() * w).transpose();
-      const Real inv_Re = 1.0 / par.Re;
-      for (int i = 0; i < 3; ++i) {
-        L.block<6, 6>(lu(i, 0), lu(i, 0)) += uu_diagonal;
-        // (2/Re)(sigma(u), grad_P v) = (1/Re)[P_ij grad phi_a . grad phi_b + d_j phi_a d_i phi_b]
-        for (int j = 0; j < 3; ++j) {
-          L.block<6, 6>(lu(i, 0), lu(j, 0)) +=
-              (P(i, j) * inv_Re) * GG + (JxW * inv_Re) * G.row(j).transpose() * G.row(i);
-        }
-        // pressure -(p, div_P v) and continuity -(div_P u, q), div_P(phi_a e_i) = d_i phi_a
-        const Eigen::Matrix<double, 6, 3> d = -JxW * G.row(i).transpose() * N1.transpose();
-        L.block<6, 3>(lu(i, 0), lp(0)) += d;
-        L.block<3, 6>(lp(0), lu(i, 0)) += d.transpose();
-      }
-      for (int a = 0; a < 6; ++a) {
-        for (int i = 0; i < 3; ++i) {
-          r[lu(i, a)] += JxW * N[a] * u_old[i] / tau;
-          if (phase) {
-            r[lu(i, a)] += JxW * mu * grad_phi[i] * N[a];  // b_T = mu grad phi
-          }
-          if (moving_) {
-            const int row = lu(i, a);
-            r[row] += JxW * (grad_f0.dot(grad_vn.col(row)) - f0 * beta * N[a] * g.nu[i] +
-                             normal_rhs_density * N[a] * g.nu[i]);
-          }
-        }
-      }
+      const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
+      PhaseAtPoint ph;
+      ph.phi = x.N.dot(phi_e);
+      ph.grad_phi = x.G * phi_e;
+      ph.k = par.k.value(ph.phi);
+      ph.dk = par.k.derivative(ph.phi);
+      ph.H0 = par.H0.value(ph.phi);
+      ph.dH0 = par.H0.derivative(ph.phi);
+      add_momentum(L, r, x, u, in.tau, par.gamma, w_e.transpose() * x.N,
+                   uold_e.transpose() * x.N);
+      add_viscous(L, x, u, par.Re);
+      add_pressure(L, x, u, p);
+      if (phase) add_phase_field_force(r, x, u, x.N.dot(mu_e), ph.grad_phi);
       if (moving_) {
-        // f = k H: grad(k phi_b) = k grad phi_b + phi_b k' grad phi (column b).
-        const Eigen::Matrix<double, 3, 6> grad_kH = k * G + (dk * grad_phi) * N.transpose();
-        const Real normal_density = k * beta - (gl ? s * g_gl : 0.0);
-        Eigen::Matrix<double, 18, 1> nu_N;  // (v.nu) of v = phi_a e_i, row lu(i, a)
-        for (int i = 0; i < 3; ++i) nu_N.segment<6>(lu(i, 0)) = g.nu[i] * N;
-        L.block<18, 6>(lu(0, 0), lh(0)) +=
-            JxW * (normal_density * nu_N * N.transpose() - grad_vn.transpose() * grad_kH);
-        for (int i = 0; i < 3; ++i) {
-          // kinematic row, scaled by tau: (Y.nu, s) - tau (u.nu, s)
-          L.block<6, 6>(lh(0), lu(i, 0)) -= (tau * g.nu[i]) * NN;
-        }
-        add_mesh_equations(
-            L, r, g, N, [](int a) { return lh(a); }, [](int i, int a) { return ly(i, a); },
-            [](int b) { return lh(b); }, [](int i, int b) { return ly(i, b); });
+        const Mat3& B_h = B.at(t, q);
+        add_bending(L, r, x, u, H, ph, B_h);
+        if (gl) add_gl_normal_force(L, r, x, u, H, par.s_tilde(), par.eps, ph, B_h);
+        add_normal_velocity(L, x, H, u, in.tau);
+        add_mesh_redistribution(L, r, x, H, Y);
       } else {
-        for (int i = 0; i < 3; ++i) {
-          L.block<6, 6>(lu(i, 0), lh(0)) += g.nu[i] * NN;  // (lambda, v.nu)
-          L.block<6, 6>(lh(0), lu(i, 0)) += g.nu[i] * NN;  // (u.nu, s) = 0 (NN is symmetric)
-        }
-        p1_local += JxW * N1;
+        add_normal_multiplier(L, x, u, lambda);
+        p1_local += x.JxW * x.N1;
       }
     }
-    scatter(matrix, t, system_->couplings, start, L);
-    scatter_rhs(rhs_, layout, t, start, r);
+    matrix.add_element(t, L);
+    add_element_vector(rhs_, layout, t, r);
     if (!moving_) {
       const auto& tri = p1.mesh().triangle(t);
       for (int c = 0; c < 3; ++c) p1_mass_[tri[c]] += p1_local[c];
@@ -422,18 +295,15 @@ std::pair<VecX, VecX> solve_mesh_equations(const DiscreteSurface& surface, Linea
   couplings.insert(couplings.end(), yy.begin(), yy.end());
   SystemMatrix A(layout, couplings);
   VecX rhs = VecX::Zero(layout.size());
-  const std::vector<int> start{0, 6};
+  const int H = layout.element_offset(0), Y = layout.element_offset(1);
   for_each_element(surface.coloring(), [&](Index t) {
-    LocalMatrix L = LocalMatrix::Zero(24, 24);
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(24);
+    ElementMatrix L = ElementMatrix::Zero(layout.element_size(), layout.element_size());
+    ElementVector r = ElementVector::Zero(layout.element_size());
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      add_mesh_equations(
-          L, r, geometry.at(t, q), geometry.tables().p2_values[q], [](int a) { return mh(a); },
-          [](int i, int a) { return my(i, a); }, [](int b) { return mh(b); },
-          [](int i, int b) { return my(i, b); });
+      add_mesh_redistribution(L, r, BasisAtPoint(geometry.at(t, q), geometry.tables(), q), H, Y);
     }
-    scatter(A, t, couplings, start, L);
-    scatter_rhs(rhs, layout, t, start, r);
+    A.add_element(t, L);
+    add_element_vector(rhs, layout, t, r);
   });
   solver.factorize(A.matrix());
   VecX x;

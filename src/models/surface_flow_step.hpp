@@ -96,7 +96,6 @@ class SurfaceFlowStep {
     System(const TriangleMesh& mesh, bool moving);
     ScalarSpace p2, p1;
     BlockLayout layout;  // u, p, H, Y (moving) or u, p, lambda (stationary)
-    std::vector<BlockCoupling> couplings;
     SystemMatrix matrix;
   };
   void follow_topology();

@@ -94,6 +94,27 @@ TEST_F(BlockLayoutOnIcosphere, GlobalNumberingIsABijection) {
   for (Index g = 0; g < layout.size(); ++g) EXPECT_EQ(hits[g], 1) << "global dof " << g;
 }
 
+TEST_F(BlockLayoutOnIcosphere, ElementNumberingStacksFieldsAndComponentsLikeTheGlobalOne) {
+  // The flow system's fields u (P2 x 3), p (P1), H (P2), Y (P2 x 3): 18 + 3 + 6 + 18 rows.
+  const BlockLayout layout({{"u", &p2_, 3}, {"p", &p1_, 1}, {"H", &p2_, 1}, {"Y", &p2_, 3}});
+  EXPECT_EQ(layout.element_size(), 45);
+  EXPECT_EQ(layout.element_offset(0), 0);
+  EXPECT_EQ(layout.element_offset(0, 2), 12);
+  EXPECT_EQ(layout.element_offset(1), 18);
+  EXPECT_EQ(layout.element_offset(2), 21);
+  EXPECT_EQ(layout.element_offset(3, 1), 33);
+  // Every element row belongs to exactly one (field, component, local DoF).
+  std::vector<int> hits(layout.element_size(), 0);
+  for (Index f = 0; f < layout.n_fields(); ++f) {
+    for (int c = 0; c < layout.field(f).components; ++c) {
+      for (int a = 0; a < layout.field(f).space->dofs_per_element(); ++a) {
+        ++hits[layout.element_offset(f, c) + a];
+      }
+    }
+  }
+  for (int row = 0; row < layout.element_size(); ++row) EXPECT_EQ(hits[row], 1) << row;
+}
+
 TEST_F(BlockLayoutOnIcosphere, CahnHilliardPair) {
   const BlockLayout layout({{"phi", &p2_, 1}, {"mu", &p2_, 1}});
   EXPECT_EQ(layout.size(), 2 * p2_.n_dofs());
