@@ -58,7 +58,8 @@ DofElements dof_elements(const ScalarSpace& space) {
 
 }  // namespace
 
-SystemMatrix::SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling> couplings)
+SystemMatrix::SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling> couplings,
+                           ValuePositions positions)
     : layout_(&layout), couplings_(std::move(couplings)), matrix_(layout.size(), layout.size()) {
   VESICLE_CHECK(layout.n_fields() > 0, "system matrix needs at least one field");
   for (const BlockCoupling& b : couplings_) {
@@ -75,8 +76,10 @@ SystemMatrix::SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling>
   // The pattern is built column by column straight into the compressed arrays (no triplet list:
   // at 163,842 P2 DoFs that would be 3 M triplets and two more copies of the matrix): the rows
   // of global column (col_field, cc, dof) are the row DoFs of the elements around dof, over
-  // all couplings of that column block. Two passes: count, then fill; the fill also records
-  // the value position of every element entry of the column (from the sorted rows, no search).
+  // all couplings of that column block. Two passes: count, then fill; with
+  // ValuePositions::cached the fill also records the value position of every element entry of
+  // the column (from the sorted rows, no search).
+  const bool cache_positions = positions == ValuePositions::cached;
   std::vector<const ScalarSpace*> spaces;
   std::vector<DofElements> around;
   auto elements_around = [&](const ScalarSpace* space) -> const DofElements& {
@@ -88,11 +91,11 @@ SystemMatrix::SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling>
     return around.back();
   };
   std::vector<Index> last_column(layout.size(), -1);  // column in which a row was last seen
-  std::vector<Index> rank(layout.size(), -1);         // of a row in the current column
+  std::vector<Index> rank(cache_positions ? layout.size() : 0);  // of a row in the column
   Index* outer = matrix_.outerIndexPtr();
   for (int pass = 0; pass < 2; ++pass) {
     Index* inner = pass == 1 ? matrix_.innerIndexPtr() : nullptr;
-    if (pass == 1) {
+    if (pass == 1 && cache_positions) {
       positions_.assign(static_cast<std::size_t>(layout.field(0).space->mesh().n_triangles()) *
                             entries_per_element_,
                         -1);
@@ -132,6 +135,7 @@ SystemMatrix::SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling>
             continue;
           }
           std::sort(first, first + count);
+          if (!cache_positions) continue;
           for (Index k = 0; k < count; ++k) rank[first[k]] = k;
           for (std::size_t b : column_block) {
             const ScalarSpace& rs = *layout.field(couplings_[b].row_field).space;

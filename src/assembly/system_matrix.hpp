@@ -30,15 +30,24 @@ std::vector<BlockCoupling> diagonal_components(const BlockLayout& layout, Index 
 using ElementMatrix = Eigen::MatrixXd;
 using ElementVector = Eigen::VectorXd;
 
+/// How an element's entries find their place in the value array of a SystemMatrix.
+enum class ValuePositions {
+  /// Computed with the pattern, one Index per entry of every element's coupled blocks (972
+  /// per element for the flow system): for a matrix assembled again and again (every step).
+  cached,
+  /// A binary search in the column per entry: for a matrix assembled once, which would pay
+  /// more for computing and storing the positions than it saves.
+  searched
+};
+
 /// Square sparse matrix (layout.size() x layout.size()) with a fixed pattern: the union over
-/// all elements of the element couplings of the given blocks. With the pattern it computes,
-/// once, where every entry of every element's coupled blocks lands in the value array, so an
-/// element scatters by plain indexing. Pattern and positions belong to the connectivity of the
-/// mesh: after a topology change build a new SystemMatrix (the steps rebuild theirs with their
-/// layout when the surface's topology revision changes).
+/// all elements of the element couplings of the given blocks. Pattern and value positions
+/// belong to the connectivity of the mesh: after a topology change build a new SystemMatrix
+/// (the steps rebuild theirs with their layout when the surface's topology revision changes).
 class SystemMatrix {
  public:
-  SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling> couplings);
+  SystemMatrix(const BlockLayout& layout, std::vector<BlockCoupling> couplings,
+               ValuePositions positions = ValuePositions::cached);
 
   const BlockLayout& layout() const { return *layout_; }
   const std::vector<BlockCoupling>& couplings() const { return couplings_; }
@@ -70,8 +79,8 @@ class SystemMatrix {
   const BlockLayout* layout_;
   std::vector<BlockCoupling> couplings_;
   SparseMatrix matrix_;
-  // Value positions: element t, coupling b, local (i, j) at
-  // positions_[t * entries_per_element_ + block_start_[b] + j * rows + i].
+  // ValuePositions::cached: element t, coupling b, local (i, j) at
+  // positions_[t * entries_per_element_ + block_start_[b] + j * rows + i]; else empty.
   std::vector<int> block_start_;
   Index entries_per_element_ = 0;
   std::vector<Index> positions_;
@@ -83,13 +92,28 @@ void add_element_vector(VecX& b, const BlockLayout& layout, Index t, const Eleme
 
 template <class LocalMatrix>
 void SystemMatrix::add_block(Index t, std::size_t b, const LocalMatrix& local) {
-  const int nr = layout_->field(couplings_[b].row_field).space->dofs_per_element();
-  const int nc = layout_->field(couplings_[b].col_field).space->dofs_per_element();
-  const Index* position = positions_.data() +
-                          static_cast<std::size_t>(t) * entries_per_element_ + block_start_[b];
+  const BlockCoupling& c = couplings_[b];
+  const ScalarSpace& rs = *layout_->field(c.row_field).space;
+  const ScalarSpace& cs = *layout_->field(c.col_field).space;
   double* values = matrix_.valuePtr();
-  for (int j = 0; j < nc; ++j) {
-    for (int i = 0; i < nr; ++i) values[*position++] += local(i, j);
+  if (!positions_.empty()) {
+    const Index* position = positions_.data() +
+                            static_cast<std::size_t>(t) * entries_per_element_ + block_start_[b];
+    for (int j = 0; j < cs.dofs_per_element(); ++j) {
+      for (int i = 0; i < rs.dofs_per_element(); ++i) values[*position++] += local(i, j);
+    }
+    return;
+  }
+  const auto rd = rs.element_dofs(t);
+  const auto cd = cs.element_dofs(t);
+  const Index r0 = layout_->offset(c.row_field, c.row_component);
+  const Index c0 = layout_->offset(c.col_field, c.col_component);
+  for (int j = 0; j < cs.dofs_per_element(); ++j) {
+    for (int i = 0; i < rs.dofs_per_element(); ++i) {
+      const Index k = find(r0 + rd[i], c0 + cd[j]);
+      VESICLE_ASSERT(k >= 0);
+      values[k] += local(i, j);
+    }
   }
 }
 

@@ -93,7 +93,7 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
   const ScalarSpace space(data.mesh, LagrangeOrder::P2);
   const BlockLayout layout({{"f", &space, 1}});
   result.dofs = space.n_dofs();
-  SystemMatrix A(layout, {{0, 0, 0, 0}});
+  SystemMatrix A(layout, {{0, 0, 0, 0}}, ValuePositions::searched);  // assembled once
   add_mass_stiffness(A, geometry, coloring, 0, 1.0, 1.0);
   const ExactEllipsoid exact = exact_surface(surface);
   const VecX b = assemble_load(geometry, coloring, space, [&](const SurfacePoint& g) {

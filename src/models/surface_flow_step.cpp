@@ -293,7 +293,7 @@ std::pair<VecX, VecX> solve_mesh_equations(const DiscreteSurface& surface, Linea
   const auto yy = diagonal_components(layout, 1, 1);
   couplings.insert(couplings.end(), yh.begin(), yh.end());
   couplings.insert(couplings.end(), yy.begin(), yy.end());
-  SystemMatrix A(layout, couplings);
+  SystemMatrix A(layout, couplings, ValuePositions::searched);  // assembled once
   VecX rhs = VecX::Zero(layout.size());
   const int H = layout.element_offset(0), Y = layout.element_offset(1);
   for_each_element(surface.coloring(), [&](Index t) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <random>
 #include <set>
 
 #include "assembly/scalar_forms.hpp"
@@ -117,6 +118,82 @@ TEST(SystemMatrix, PatternHoldsOnlyTheCoupledBlocks) {
   A.set_zero();
   add_mass_stiffness(A, f.geometry, f.coloring, 0, 1.0, 1.0);
   EXPECT_EQ(A.matrix().nonZeros(), nnz);  // values change, the pattern never does
+}
+
+// Element matrices with random entries everywhere (coupled blocks or not), the same for every
+// call with the same seed.
+std::vector<ElementMatrix> random_element_matrices(const BlockLayout& layout, Index n_elements) {
+  std::mt19937 generator(7);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  std::vector<ElementMatrix> L(n_elements, ElementMatrix(layout.element_size(),
+                                                         layout.element_size()));
+  for (ElementMatrix& m : L) m = m.unaryExpr([&](double) { return entry(generator); });
+  return L;
+}
+
+TEST(SystemMatrix, AddElementScattersTheCoupledBlocksWithCachedOrSearchedPositions) {
+  // Two-component P2 field v and P1 field p; v-v only component-diagonal, v-p and p-v full,
+  // no p-p: the element matrices' other entries must be dropped.
+  const SurfaceMeshData d = make_icosphere(1);
+  const ScalarSpace p2(d.mesh, LagrangeOrder::P2), p1(d.mesh, LagrangeOrder::P1);
+  const BlockLayout layout({{"v", &p2, 2}, {"p", &p1, 1}});
+  std::vector<BlockCoupling> couplings = diagonal_components(layout, 0, 0);
+  for (const auto& more : {all_components(layout, 0, 1), all_components(layout, 1, 0)}) {
+    couplings.insert(couplings.end(), more.begin(), more.end());
+  }
+  const std::vector<ElementMatrix> L = random_element_matrices(layout, d.mesh.n_triangles());
+  // Reference: each coupled entry of each element matrix added at its global (row, column).
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(layout.size(), layout.size());
+  for (Index t = 0; t < d.mesh.n_triangles(); ++t) {
+    for (const BlockCoupling& c : couplings) {
+      const ScalarSpace& rs = *layout.field(c.row_field).space;
+      const ScalarSpace& cs = *layout.field(c.col_field).space;
+      for (int i = 0; i < rs.dofs_per_element(); ++i) {
+        for (int j = 0; j < cs.dofs_per_element(); ++j) {
+          expected(layout.global(c.row_field, c.row_component, rs.element_dofs(t)[i]),
+                   layout.global(c.col_field, c.col_component, cs.element_dofs(t)[j])) +=
+              L[t](layout.element_offset(c.row_field, c.row_component) + i,
+                   layout.element_offset(c.col_field, c.col_component) + j);
+        }
+      }
+    }
+  }
+  for (ValuePositions positions : {ValuePositions::cached, ValuePositions::searched}) {
+    SystemMatrix A(layout, couplings, positions);
+    for (int repeat = 0; repeat < 2; ++repeat) {  // the positions serve every assembly
+      A.set_zero();
+      for (Index t = 0; t < d.mesh.n_triangles(); ++t) A.add_element(t, L[t]);
+      EXPECT_LT((Eigen::MatrixXd(A.matrix()) - expected).cwiseAbs().maxCoeff(), 1e-14);
+    }
+    EXPECT_EQ(A.find(layout.offset(1), layout.offset(1)), -1);  // no p-p block
+    EXPECT_EQ(A.find(0, layout.offset(0, 1)), -1);               // no v_0-v_1 block
+  }
+}
+
+TEST(SystemMatrix, AddingAnUncoupledBlockThrowsNamingIt) {
+  Fixture f;
+  SystemMatrix A(f.layout, {{0, 0, 0, 0}});
+  const Eigen::Matrix3d local = Eigen::Matrix3d::Ones();
+  try {
+    A.add(0, 1, 0, 1, 0, local);
+    FAIL() << "no error for the block (p, p)";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no block (p 0, p 0)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SystemMatrix, AddElementVectorFollowsTheElementNumbering) {
+  Fixture f;
+  VecX b = VecX::Zero(f.layout.size());
+  VecX expected = VecX::Zero(f.layout.size());
+  for (Index t = 0; t < f.d.mesh.n_triangles(); ++t) {
+    ElementVector r(f.layout.element_size());
+    for (int k = 0; k < r.size(); ++k) r[k] = 1.0 + k + 0.01 * t;
+    add_element_vector(b, f.layout, t, r);
+    for (int a = 0; a < 6; ++a) expected[f.p2.element_dofs(t)[a]] += r[a];
+    for (int c = 0; c < 3; ++c) expected[f.layout.offset(1) + f.p1.element_dofs(t)[c]] += r[6 + c];
+  }
+  EXPECT_LT((b - expected).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(Assembly, SameMatrixWithOneAndTwoThreads) {

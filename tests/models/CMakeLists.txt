@@ -1,4 +1,4 @@
-vesicle_add_test(models_quick_test LABEL quick SOURCES laplace_beltrami_test.cpp discrete_surface_test.cpp surface_flow_step_test.cpp mesh_redistribution_test.cpp net_force_test.cpp volume_constraint_test.cpp LIBS vesicle_models)
+vesicle_add_test(models_quick_test LABEL quick SOURCES laplace_beltrami_test.cpp discrete_surface_test.cpp surface_flow_step_test.cpp flow_terms_test.cpp mesh_redistribution_test.cpp net_force_test.cpp volume_constraint_test.cpp LIBS vesicle_models)
 vesicle_add_test(models_validation_test LABEL validation SOURCES laplace_beltrami_validation_test.cpp LIBS vesicle_models)
 vesicle_add_test(models_modification_test LABEL quick SOURCES surface_modification_test.cpp adaptation_marking_test.cpp LIBS vesicle_models vesicle_io)
-vesicle_add_test(models_ch_test LABEL quick SOURCES cahn_hilliard_step_test.cpp initial_conditions_test.cpp LIBS vesicle_models)
+vesicle_add_test(models_ch_test LABEL quick SOURCES cahn_hilliard_step_test.cpp cahn_hilliard_terms_test.cpp initial_conditions_test.cpp LIBS vesicle_models)
