@@ -36,13 +36,16 @@ VecX load(const SurfaceGeometry& geometry, const ElementColoring& coloring,
   return b;
 }
 
+// With f given, also the load (f, phi_i) into *b.
 template <int N>
 void mass_stiffness(SystemMatrix& matrix, const SurfaceGeometry& geometry,
                     const ElementColoring& coloring, Index field, Real c_mass, Real c_stiffness,
-                    const ShapeTables<N>& shapes) {
+                    const ShapeTables<N>& shapes, const PointFunction* f, VecX* b) {
+  const ScalarSpace& space = *matrix.layout().field(field).space;
   for_each_element(coloring, [&](Index t) {
     const ElementNodes X = geometry.element_nodes(t);
     Eigen::Matrix<double, N, N> local = Eigen::Matrix<double, N, N>::Zero();
+    Eigen::Matrix<double, N, 1> local_load = Eigen::Matrix<double, N, 1>::Zero();
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const SurfacePoint g = geometry.surface_point(X, q);
       const auto& N_q = shapes.values[q];
@@ -52,8 +55,13 @@ void mass_stiffness(SystemMatrix& matrix, const SurfaceGeometry& geometry,
       const Eigen::Matrix<double, N, 2> DG = (c_stiffness * g.JxW) * (D_q * g.g_inv);
       local.noalias() += DG * D_q.transpose();
       local.noalias() += (c_mass * g.JxW) * N_q * N_q.transpose();
+      if (f != nullptr) local_load += ((*f)(g) * g.JxW) * N_q;
     }
     matrix.add(t, field, 0, field, 0, local);
+    if (f != nullptr) {
+      const auto dofs = space.element_dofs(t);
+      for (int i = 0; i < N; ++i) (*b)[dofs[i]] += local_load[i];
+    }
   });
 }
 
@@ -71,9 +79,27 @@ void add_mass_stiffness(SystemMatrix& matrix, const SurfaceGeometry& geometry,
                         const ElementColoring& coloring, Index field, Real c_mass,
                         Real c_stiffness) {
   if (matrix.layout().field(field).space->order() == LagrangeOrder::P2) {
-    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p2_tables(geometry));
+    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p2_tables(geometry),
+                   nullptr, nullptr);
   } else {
-    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p1_tables(geometry));
+    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p1_tables(geometry),
+                   nullptr, nullptr);
+  }
+}
+
+void add_mass_stiffness_and_load(SystemMatrix& matrix, VecX& b, const SurfaceGeometry& geometry,
+                                 const ElementColoring& coloring, Index field, Real c_mass,
+                                 Real c_stiffness, const PointFunction& f) {
+  const ScalarSpace& space = *matrix.layout().field(field).space;
+  VESICLE_CHECK(b.size() == space.n_dofs(), "load vector has " << b.size()
+                                                                << " entries, the space "
+                                                                << space.n_dofs());
+  if (space.order() == LagrangeOrder::P2) {
+    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p2_tables(geometry),
+                   &f, &b);
+  } else {
+    mass_stiffness(matrix, geometry, coloring, field, c_mass, c_stiffness, p1_tables(geometry),
+                   &f, &b);
   }
 }
 

@@ -24,4 +24,10 @@ void add_mass_stiffness(SystemMatrix& matrix, const SurfaceGeometry& geometry,
                         const ElementColoring& coloring, Index field, Real c_mass,
                         Real c_stiffness);
 
+/// add_mass_stiffness and the load (f, phi_i) of the field's space added to b (its n_dofs
+/// entries), in one pass over the geometry: what a problem assembled once needs.
+void add_mass_stiffness_and_load(SystemMatrix& matrix, VecX& b, const SurfaceGeometry& geometry,
+                                 const ElementColoring& coloring, Index field, Real c_mass,
+                                 Real c_stiffness, const PointFunction& f);
+
 }  // namespace vesicle

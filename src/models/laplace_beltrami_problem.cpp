@@ -94,9 +94,9 @@ LaplaceBeltramiResult solve_laplace_beltrami(LaplaceBeltramiSurface surface, int
   const BlockLayout layout({{"f", &space, 1}});
   result.dofs = space.n_dofs();
   SystemMatrix A(layout, {{0, 0, 0, 0}}, ValuePositions::searched);  // assembled once
-  add_mass_stiffness(A, geometry, coloring, 0, 1.0, 1.0);
   const ExactEllipsoid exact = exact_surface(surface);
-  const VecX b = assemble_load(geometry, coloring, space, [&](const SurfacePoint& g) {
+  VecX b = VecX::Zero(space.n_dofs());
+  add_mass_stiffness_and_load(A, b, geometry, coloring, 0, 1.0, 1.0, [&](const SurfacePoint& g) {
     return rhs_exact(exact.lift(g.x));
   });
   phase.lap(wall.assembly, cpu.assembly);

@@ -90,6 +90,27 @@ TEST(ScalarForms, SameMatrixWithoutTheGeometryCache) {
   }
 }
 
+TEST(ScalarForms, OnePassForMatrixAndLoadGivesWhatTwoPassesGive) {
+  Fixture f;
+  const SurfaceGeometry light(f.d.mesh, f.d.nodes, triangle_quadrature(8), GeometryCache::none);
+  const PointFunction load = [](const SurfacePoint& g) { return g.x[0] * g.x[1] + g.nu[2]; };
+  SystemMatrix two_passes(f.layout, {{0, 0, 0, 0}}, ValuePositions::searched);
+  add_mass_stiffness(two_passes, light, f.coloring, 0, 1.0, 2.0);
+  const VecX b_two_passes = assemble_load(light, f.coloring, f.p2, load);
+  SystemMatrix one_pass(f.layout, {{0, 0, 0, 0}}, ValuePositions::searched);
+  VecX b = VecX::Zero(f.p2.n_dofs());
+  add_mass_stiffness_and_load(one_pass, b, light, f.coloring, 0, 1.0, 2.0, load);
+  for (Index k = 0; k < one_pass.matrix().nonZeros(); ++k) {
+    ASSERT_EQ(one_pass.matrix().valuePtr()[k], two_passes.matrix().valuePtr()[k]) << k;
+  }
+  for (Index i = 0; i < b.size(); ++i) ASSERT_EQ(b[i], b_two_passes[i]) << "dof " << i;
+  EXPECT_GT(b.cwiseAbs().maxCoeff(), 0.0);
+  VecX wrong_size = VecX::Zero(f.layout.size());
+  EXPECT_THROW(add_mass_stiffness_and_load(one_pass, wrong_size, light, f.coloring, 0, 1.0, 2.0,
+                                           load),
+               Error);
+}
+
 TEST(SystemMatrix, PatternIsTheElementCouplings) {
   // Entry (i, j) of a P2-P2 block exists exactly when DoFs i and j share an element.
   Fixture f;
