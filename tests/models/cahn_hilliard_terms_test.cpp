@@ -128,7 +128,7 @@ TEST(CahnHilliardTerms, GinzburgLandauWithTheLinearizedDoubleWell) {
 TEST(CahnHilliardTerms, BendingPotential) {
   const Real k = 0.02, dk = 0.1, H0 = -0.5, dH0 = 0.3;
   for (Index t : kElements) {
-    const auto [L, r] = integrate(t, [&](ElementMatrix& L, ElementVector& r, const BasisAtPoint& x) {
+    const auto [L, r] = integrate(t, [&](ElementMatrix&, ElementVector& r, const BasisAtPoint& x) {
       add_bending_potential(r, x, kMu, k, dk, H0, dH0, x.g.H);
     });
     EXPECT_EQ(L.cwiseAbs().maxCoeff(), 0.0);
