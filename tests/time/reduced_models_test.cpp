@@ -14,6 +14,7 @@
 namespace vesicle {
 namespace {
 
+using testing::axis_ratio;
 using testing::coarse_settings;
 using testing::run_steps;
 using testing::shifted_ellipsoid;
@@ -70,12 +71,6 @@ TEST(StationaryTwoPhase, NothingMovesNormallyAndTheEnergyDecreases) {
   std::printf("||u.nu|| / ||u||: observed order %.2f\n", order);
   // The normal velocity goes to zero under refinement (MODEL.md 3.3, stationary models).
   EXPECT_GT(order, 1.0);
-}
-
-// Bounding-box extent ratio max/min over the three axes: 1 for a sphere.
-Real axis_ratio(const Points& x) {
-  const Vec3 extent = (x.colwise().maxCoeff() - x.colwise().minCoeff()).transpose();
-  return extent.maxCoeff() / extent.minCoeff();
 }
 
 // A one-component fluid ellipsoid relaxes toward a sphere (no phase field, no line tension):

@@ -74,6 +74,12 @@ inline Real relative_energy_residual(const std::vector<StepDiagnostics>& d, Real
   return r / D;
 }
 
+/// Bounding-box extent ratio max/min over the three axes: 1 for a sphere.
+inline Real axis_ratio(const Points& x) {
+  const Vec3 extent = (x.colwise().maxCoeff() - x.colwise().minCoeff()).transpose();
+  return extent.maxCoeff() / extent.minCoeff();
+}
+
 /// The spheroid of reduced volume v (spheroid_semi_axes) on an icosphere of this level.
 inline SurfaceMeshData spheroid(Real v, SpheroidShape shape, int level) {
   const Vec3 axes = spheroid_semi_axes(v, shape);
@@ -119,6 +125,37 @@ inline void expect_volume_constraint_holds(SurfaceMeshData surface, SimulationSe
   EXPECT_LT(std::abs(with.area - without.area), 0.2 * without.area);
   EXPECT_LT(std::abs(with.energy_residual - without.energy_residual),
             0.2 * without.energy_residual + 0.01);
+}
+
+/// The one-component model (phi constant, no line tension) with volume_constraint on the prolate
+/// spheroid of reduced volume 0.9, level 2, Re 1, k 1, from rest: bending drives the shape
+/// toward the Helfrich minimum at this area and volume, not toward the sphere.
+struct ConstantPhiRelaxation {
+  std::vector<StepDiagnostics> steps;  // element 0 the initial state
+  Real axis_ratio0 = 0, axis_ratio = 0;
+};
+
+inline ConstantPhiRelaxation relax_at_constant_volume(Real tau, Real t_end) {
+  SimulationSettings settings;
+  settings.model.model = ReducedModel::one_component;
+  settings.model.Re = 1.0;
+  settings.model.k = {1.0, 1.0};
+  settings.model.volume_constraint = true;
+  settings.tau = tau;
+  const SurfaceMeshData surface = spheroid(0.9, SpheroidShape::prolate, 2);
+  ConstantPhiRelaxation r;
+  r.axis_ratio0 = axis_ratio(surface.nodes);
+  Simulation simulation(surface, settings);
+  r.steps = run_steps(simulation, static_cast<int>(std::lround(t_end / tau)));
+  r.axis_ratio = axis_ratio(simulation.surface().geometry().nodes());
+  return r;
+}
+
+/// Sum of the increases of E_total over the steps (0 for an energy that never rises).
+inline Real energy_increase(const std::vector<StepDiagnostics>& d) {
+  Real rise = 0;
+  for (std::size_t n = 1; n < d.size(); ++n) rise += std::max(0.0, d[n].E_total - d[n - 1].E_total);
+  return rise;
 }
 
 // The energy-law runs: t in [0, 0.2], r^n judged over t in (0.1, 0.2], after the initial
