@@ -42,7 +42,7 @@ void add_plot_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "plot",
       "plot energies and per-phase mean curvature over time from runs' diagnostics.csv "
-      "(energies.png, curvature.png)");
+      "(energies.png, curvature.png; osmotic_pressure.png for runs with volume_constraint)");
   cmd->add_option("dirs", options->run_dirs, "run output folders (several: compared)")->required();
   cmd->add_option("--labels", options->labels, "legend label of each run (default: folder names)");
   cmd->add_option("--output,-o", options->output,

@@ -410,6 +410,21 @@ foreach(image energies curvature)
   vesicle_cli_python_check(cli_plot_${image}_png cli_tools_plot
     ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py tools_plot/${image}.png --size 900x600)
 endforeach()
+# Without volume_constraint no osmotic-pressure plot; with it (a spheroid of v = 0.9) the third PNG.
+vesicle_cli_python_check(cli_plot_no_osmotic_pressure cli_tools_plot
+  -c "import os, sys\nsys.exit('osmotic_pressure.png written without volume_constraint' if os.path.exists('tools_plot/osmotic_pressure.png') else 0)")
+vesicle_cli_test(cli_tools_volume_run
+  STDOUT "stopped: max_steps at t = .* after 3 steps"
+  ARGS run ${tools_example} --output tools_volume_run --overwrite --set level=2
+       --set surface=ellipsoid --set ellipsoid_reduced_volume=0.9 --set volume_constraint=true
+       --set max_steps=3
+  FIXTURES_SETUP cli_tools_volume_run)
+vesicle_cli_test(cli_plot_osmotic_pressure
+  STDOUT "wrote tools_volume_plot/osmotic_pressure\\.png"
+  ARGS plot tools_volume_run tools_run --output tools_volume_plot --width 900 --height 600
+  FIXTURES_REQUIRED cli_tools_run cli_tools_volume_run FIXTURES_SETUP cli_tools_volume_plot)
+vesicle_cli_python_check(cli_plot_osmotic_pressure_png cli_tools_volume_plot
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py tools_volume_plot/osmotic_pressure.png --size 900x600)
 vesicle_cli_test(cli_plot_missing_folder
   ARGS plot no_such_run
   EXIT 1 ONE_LINE_STDERR STDERR "^vesicle: error: run folder 'no_such_run' does not exist\n$")

@@ -8,7 +8,9 @@ figure 3). Run by `vesicle plot`; usable directly:
 Writes energies.png (E_K, E_GL, E_H and E_total = E_K + E_GL + E_H over t, one panel per run,
 logarithmic axis: zero values, e.g. E_K at rest, are not drawn) and curvature.png
 (H_mean_phase_minus, the mean of H over {phi < 0}, and H_mean_phase_plus, over {phi > 0}, over
-t; colour = phase, line style = run). Errors: one line on standard error, exit status 1.
+t; colour = phase, line style = run). If a run has volume_constraint (a nonzero
+osmotic_pressure column), also osmotic_pressure.png: the osmotic pressure lambda and the relative
+volume change V / V^0 - 1 over t, all runs. Errors: one line on standard error, exit status 1.
 """
 import argparse
 import os
@@ -80,16 +82,38 @@ def plot_curvature(plt, runs, labels, times, path, size):
     figure.savefig(path, dpi=DPI)
 
 
+def plot_osmotic_pressure(plt, runs, labels, times, path, size):
+    figure, (pressure, volume) = plt.subplots(2, 1, figsize=size, dpi=DPI, sharex=True)
+    for i, (run, label) in enumerate(zip(runs, labels)):
+        style = LINE_STYLES[i % len(LINE_STYLES)]
+        # Step 0 has no flow solve: its lambda is 0, not a pressure.
+        pressure.plot(run["t"][1:], run["osmotic_pressure"][1:], linestyle=style, label=label)
+        volume.plot(run["t"], run["volume"] / run["volume"][0] - 1, linestyle=style, label=label)
+    for axes in (pressure, volume):
+        mark(axes, times)
+        axes.grid(True, alpha=0.3)
+    pressure.set_ylabel(r"osmotic pressure $\lambda$ (> 0: outward)")
+    volume.set_ylabel(r"$V / V^0 - 1$")
+    volume.set_xlabel("t")
+    pressure.legend()
+    figure.tight_layout()
+    figure.savefig(path, dpi=DPI)
+
+
 def main():
     args = parse_arguments()
-    columns = ["t"] + [key for key, _ in ENERGIES] + [key for key, _, _ in CURVATURES]
+    columns = (["t", "osmotic_pressure", "volume"] + [key for key, _ in ENERGIES] +
+               [key for key, _, _ in CURVATURES])
     runs = [read_diagnostics(d, columns) for d in args.dirs]
     labels = args.labels or [os.path.basename(os.path.normpath(d)) for d in args.dirs]
     output = args.output or args.dirs[0]
     make_folder(output)
     plt = require_matplotlib()
     size = (args.width / DPI, args.height / DPI)
-    for name, draw in [("energies.png", plot_energies), ("curvature.png", plot_curvature)]:
+    figures = [("energies.png", plot_energies), ("curvature.png", plot_curvature)]
+    if any(run["osmotic_pressure"].any() for run in runs):
+        figures.append(("osmotic_pressure.png", plot_osmotic_pressure))
+    for name, draw in figures:
         path = os.path.join(output, name)
         try:
             draw(plt, runs, labels, args.mark_times, path, size)
