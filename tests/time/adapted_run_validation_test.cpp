@@ -1,5 +1,6 @@
 // An adapted run against the uniform run of the same interface spacing (MODEL.md 8 "What stays
-// true"): phi0 (alpha 100), Re 3, k 0.02, eps 0.05 with the incremental redistribution, to
+// true"): phi0 at the equilibrium steepness alpha = 1/(sqrt 2 eps), Re 3, k 0.02, eps 0.05 with
+// the incremental redistribution, to
 // t = 0.2, on the uniform level-4 icosphere (h/2 = 0.83 eps) and on a level-2 base adapted to
 // h/2 <= 0.83 eps in the band. E_K, E_GL and min K agree to the uniform run's own discretization
 // error. Minutes: validation.
@@ -19,7 +20,7 @@ SimulationSettings paper_case() {
   SimulationSettings s;
   s.model.eps = 0.05;
   s.model.redistribution = MeshRedistribution::incremental;
-  s.alpha = 100;
+  s.alpha = 1.0 / (std::sqrt(2.0) * s.model.eps);
   s.tau = 1e-3;
   return s;
 }
