@@ -13,6 +13,11 @@ MarkingParameters from_base(MarkingParameters marking) {
   return marking;
 }
 
+// An interface element has left the band when it is this much coarser than the spacing: the
+// band's own elements, stretched a little by the node motion, would otherwise call for an
+// adaptation at every step (measured: every step from 84 to 124 in a phi0 run at eps 0.02).
+constexpr Real kOutsideBand = 1.5;
+
 // adapt() passes; two reach the fixed point in the tests (surface_adaptation_test.cpp).
 constexpr int max_passes = 4;
 
@@ -123,7 +128,7 @@ bool SurfaceAdaptation::interface_outside_band(const DiscreteSurface& surface,
   const std::vector<bool> interface = interface_band(mesh, phi, marking_.delta, 0);
   const std::vector<Real> h = element_sizes(mesh, surface.geometry().nodes());
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
-    if (interface[t] && h[t] > marking_.interface_h &&
+    if (interface[t] && h[t] > kOutsideBand * marking_.interface_h &&
         bisection_.generation(t) < marking_.max_generation) {
       return true;
     }

@@ -42,7 +42,8 @@ class SurfaceAdaptation {
   /// set afresh from the initial conditions on the new nodes.
   AdaptationReport refine(DiscreteSurface& surface, SurfaceFields& fields);
   /// True if an element of the interface itself (a P2 node with |phi| < 1 - delta, no buffer)
-  /// is marked for refinement: the interface has left the refined band, so adapt now.
+  /// below max_generation has h_T above 1.5 interface_h: the interface has left the refined
+  /// band, so adapt now.
   bool interface_outside_band(const DiscreteSurface& surface, const VecX& phi) const;
 
   const NewestVertexBisection& bisection() const { return bisection_; }
