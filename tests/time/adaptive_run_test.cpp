@@ -17,21 +17,7 @@ namespace {
 // one layer), rotating about z at 2 rad/s: the interface turns by 0.48 rad in 12 steps of 0.02,
 // through the band's buffer about every third step.
 SimulationSettings rotating() {
-  SimulationSettings s = testing::coarse_settings(0.02);
-  s.model.eps = 0.05;
-  s.alpha = 1.0 / (std::sqrt(2.0) * s.model.eps);
-  s.model.redistribution = MeshRedistribution::incremental;
-  s.initial_rotation = 2;
-  s.relax_max_iterations = 10;
-  MeshAdaptationSettings a;
-  a.interval = 4;
-  a.marking.buffer_layers = 1;
-  a.marking.interface_h = 2 * 0.5 * s.model.eps;
-  a.marking.curvature_bound = 1;
-  a.marking.max_generation = 2;
-  a.marking.min_angle_degrees = 15;
-  s.adaptation = a;
-  return s;
+  return testing::rotating_with_adaptation(testing::coarse_settings(0.02), 0.05, 2, 4, 1, 0.05);
 }
 
 // Measured (12 steps): the mesh changes before steps 4, 7 and 10 (336 -> 356 triangles); |r^n|

@@ -135,24 +135,11 @@ TEST_F(CheckpointTest, RestartWithTheVolumeConstraintIsBitwiseTheUninterruptedRu
   expect_bitwise_restart(make_ellipsoid(2, axes[0], axes[1], axes[2]), s);
 }
 
-// The PI rule carries its previous error estimate through the checkpoint.
 // A level-1 sphere rotating at 8 rad/s with phi0 (eps 0.1) and the band to generation 2: the mesh
 // changes before steps 3 to 6 (200 -> 308 triangles); the checkpoint of step 4 holds the mesh
 // of two adaptations, the restarted run makes the next two.
 TEST_F(CheckpointTest, RestartAcrossMeshAdaptationsIsBitwiseTheUninterruptedRun) {
-  SimulationSettings s = settings();
-  s.model.eps = 0.1;
-  s.alpha = 1.0 / (std::sqrt(2.0) * s.model.eps);
-  s.model.redistribution = MeshRedistribution::incremental;
-  s.initial_rotation = 8;
-  s.relax_max_iterations = 10;
-  MeshAdaptationSettings a;
-  a.interval = 2;
-  a.marking.buffer_layers = 0;
-  a.marking.interface_h = 0.1;
-  a.marking.curvature_bound = 1;
-  a.marking.max_generation = 2;
-  s.adaptation = a;
+  const SimulationSettings s = testing::rotating_with_adaptation(settings(), 0.1, 8, 2, 0, 0.1);
   Simulation probe(make_icosphere(1), s);
   const Index initial = probe.initialize().triangles;
   // A fixed step: the adaptive one follows the rotation with steps of 1e-4.
@@ -165,6 +152,7 @@ TEST_F(CheckpointTest, RestartAcrossMeshAdaptationsIsBitwiseTheUninterruptedRun)
   EXPECT_FALSE(last.bisection_history.empty());
 }
 
+// The PI rule carries its previous error estimate through the checkpoint.
 TEST_F(CheckpointTest, RestartWithThePiRuleIsBitwiseTheUninterruptedRun) {
   TimeStepSettings pi = adaptive();
   pi.rule = StepSizeRule::pi;

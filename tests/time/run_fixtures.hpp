@@ -50,6 +50,29 @@ inline SimulationSettings coarse_settings(Real tau, bool gl_normal_force = true)
   return s;
 }
 
+/// `s` with phi0 of width eps at its equilibrium steepness on a sphere rotating about z at omega,
+/// the incremental redistribution, 10 relaxation solves, and the mesh adapted every `interval`
+/// steps to a band (with `buffer_layers`) of elements below interface_h, up to generation 2: the
+/// interface moves across the mesh and the band follows it.
+inline SimulationSettings rotating_with_adaptation(SimulationSettings s, Real eps, Real omega,
+                                                   int interval, int buffer_layers,
+                                                   Real interface_h) {
+  s.model.eps = eps;
+  s.alpha = 1.0 / (std::sqrt(2.0) * eps);
+  s.model.redistribution = MeshRedistribution::incremental;
+  s.initial_rotation = omega;
+  s.relax_max_iterations = 10;
+  MeshAdaptationSettings a;
+  a.interval = interval;
+  a.marking.buffer_layers = buffer_layers;
+  a.marking.interface_h = interface_h;
+  a.marking.curvature_bound = 1;
+  a.marking.max_generation = 2;
+  a.marking.min_angle_degrees = 15;
+  s.adaptation = a;
+  return s;
+}
+
 /// Runs `steps` steps; element 0 is the initial state, element n the diagnostics of step n.
 inline std::vector<StepDiagnostics> run_steps(Simulation& simulation, int steps) {
   std::vector<StepDiagnostics> d{simulation.initialize()};
