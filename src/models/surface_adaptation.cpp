@@ -1,5 +1,7 @@
 #include "models/surface_adaptation.hpp"
 
+#include <utility>
+
 #include "common/error.hpp"
 #include "models/surface_flow_step.hpp"
 #include "models/surface_modification.hpp"
@@ -30,10 +32,10 @@ bool same_triangles(const TriangleMesh& a, const TriangleMesh& b) {
 SurfaceAdaptation::SurfaceAdaptation(const DiscreteSurface& surface, MarkingParameters marking)
     : marking_(from_base(marking)), bisection_(surface.mesh(), surface.geometry().nodes()) {}
 
-SurfaceAdaptation::SurfaceAdaptation(const std::vector<std::int64_t>& history,
+SurfaceAdaptation::SurfaceAdaptation(NewestVertexBisection bisection,
                                      const DiscreteSurface& surface, MarkingParameters marking,
                                      const std::string& what)
-    : marking_(from_base(marking)), bisection_(NewestVertexBisection::from_history(history, what)) {
+    : marking_(from_base(marking)), bisection_(std::move(bisection)) {
   VESICLE_CHECK(same_triangles(bisection_.mesh(), surface.mesh()),
                 what << ": the bisection history's mesh (" << bisection_.mesh().n_triangles()
                      << " triangles) is not the surface's (" << surface.mesh().n_triangles()

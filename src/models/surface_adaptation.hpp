@@ -2,7 +2,6 @@
 // Adaptation of S_h to the fields on it (MODEL.md 8): the marking rule applied through
 // newest-vertex bisection, coarsening and edge swaps, with the fields carried across. What a
 // time loop calls between two steps; it owns the refinement history that coarsening undoes.
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,9 +26,9 @@ class SurfaceAdaptation {
   /// The surface's current mesh is the base mesh, never coarsened below (base_generation of
   /// `marking` is ignored: it is 0 here). Throws like mark_adaptation for bad parameters.
   SurfaceAdaptation(const DiscreteSurface& surface, MarkingParameters marking);
-  /// Continues the history of a checkpoint (NewestVertexBisection::history()); its leaf mesh
-  /// must be the surface's current mesh. Throws vesicle::Error naming `what` otherwise.
-  SurfaceAdaptation(const std::vector<std::int64_t>& history, const DiscreteSurface& surface,
+  /// Continues a history (NewestVertexBisection::from_history of a checkpoint's record); its leaf
+  /// mesh must be the surface's current mesh. Throws vesicle::Error naming `what` otherwise.
+  SurfaceAdaptation(NewestVertexBisection bisection, const DiscreteSurface& surface,
                     MarkingParameters marking, const std::string& what);
 
   /// One adaptation: coarsen until nothing more can be, then refine until nothing is marked

@@ -105,12 +105,12 @@ std::optional<AdaptationReport> Simulation::adapt_if_due() {
 void Simulation::restore_mesh(const std::vector<std::int64_t>& history, const Points& nodes,
                               const std::string& what) {
   VESICLE_CHECK(adaptation_, what << ": holds an adapted mesh, but this run does not adapt");
-  const NewestVertexBisection forest = NewestVertexBisection::from_history(history, what);
+  NewestVertexBisection forest = NewestVertexBisection::from_history(history, what);
   VESICLE_CHECK(nodes.rows() == forest.mesh().n_p2_nodes(),
                 what << ": " << nodes.rows() << " nodes for a mesh of "
                      << forest.mesh().n_p2_nodes() << " P2 nodes");
   surface_.replace({forest.mesh(), nodes});
-  adaptation_ = std::make_unique<SurfaceAdaptation>(history, surface_,
+  adaptation_ = std::make_unique<SurfaceAdaptation>(std::move(forest), surface_,
                                                     settings_.adaptation->marking, what);
 }
 

@@ -88,6 +88,29 @@ PhaseAtPoint some_phase(const BasisAtPoint& x) {
   return ph;
 }
 
+// The reference of a coupling of the velocity with n scalar functions at `column`, on both sides:
+// L(v_{i,a}, s_c) = L(s_c, v_{i,a}) = sum_q JxW scalar(x_q, c) functional(x_q, v_{i,a}).
+template <typename Scalar, typename Functional>
+ElementMatrix symmetric_velocity_coupling(Index t, int column, int n, const Scalar& scalar,
+                                          const Functional& functional) {
+  const SurfaceGeometry& geometry = ellipsoid().geometry;
+  ElementMatrix L = ElementMatrix::Zero(kSize, kSize);
+  for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+    const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
+    for (int i = 0; i < 3; ++i) {
+      for (int a = 0; a < 6; ++a) {
+        const Real f = functional(x, vector_basis(x, i, a));
+        for (int c = 0; c < n; ++c) {
+          const Real w = x.JxW * scalar(x, c) * f;
+          L(kU + 6 * i + a, column + c) += w;
+          L(column + c, kU + 6 * i + a) += w;
+        }
+      }
+    }
+  }
+  return L;
+}
+
 TEST(FlowTerms, MomentumIsTheMaterialDerivativeWithFriction) {
   const Real tau = 1e-2, gamma = 0.7;
   const Vec3 w(0.3, -0.2, 0.5);
@@ -179,24 +202,13 @@ TEST(FlowTerms, ViscousVanishesOnRigidMotions) {
 }
 
 TEST(FlowTerms, PressureIsMinusTheDivergenceOnBothSides) {
-  const SurfaceGeometry& geometry = ellipsoid().geometry;
   for (Index t : kElements) {
     const ElementMatrix L = integrate(t, [&](ElementMatrix& L, ElementVector&, const BasisAtPoint& x) {
       add_pressure(L, x, kU, kP);
     }).first;
-    ElementMatrix L_ref = ElementMatrix::Zero(kSize, kSize);
-    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
-      for (int i = 0; i < 3; ++i) {
-        for (int a = 0; a < 6; ++a) {
-          const Real div_P_v = (x.g.P() * vector_basis(x, i, a).grad_C).trace();
-          for (int c = 0; c < 3; ++c) {
-            L_ref(kU + 6 * i + a, kP + c) -= x.JxW * x.N1[c] * div_P_v;
-            L_ref(kP + c, kU + 6 * i + a) -= x.JxW * x.N1[c] * div_P_v;
-          }
-        }
-      }
-    }
+    const ElementMatrix L_ref = symmetric_velocity_coupling(
+        t, kP, 3, [](const BasisAtPoint& x, int c) { return -x.N1[c]; },
+        [](const BasisAtPoint& x, const VectorBasis& v) { return (x.g.P() * v.grad_C).trace(); });
     EXPECT_LT(relative_difference(L, L_ref), 1e-13) << "element " << t;
   }
 }
@@ -362,24 +374,13 @@ TEST(FlowTerms, NormalVelocityAndMeshRedistribution) {
 
 TEST(FlowTerms, NormalMultiplierCouplesLambdaAndTheNormalVelocity) {
   // Stationary layout u (P2 x 3), p (P1), lambda (P2): lambda at the rows of H.
-  const SurfaceGeometry& geometry = ellipsoid().geometry;
   for (Index t : kElements) {
     const ElementMatrix L = integrate(t, [&](ElementMatrix& L, ElementVector&, const BasisAtPoint& x) {
       add_normal_multiplier(L, x, kU, kH);
     }).first;
-    ElementMatrix L_ref = ElementMatrix::Zero(kSize, kSize);
-    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
-      for (int i = 0; i < 3; ++i) {
-        for (int a = 0; a < 6; ++a) {
-          const Real vn = vector_basis(x, i, a).value.dot(x.g.nu);
-          for (int b = 0; b < 6; ++b) {
-            L_ref(kU + 6 * i + a, kH + b) += x.JxW * x.N[b] * vn;
-            L_ref(kH + b, kU + 6 * i + a) += x.JxW * x.N[b] * vn;
-          }
-        }
-      }
-    }
+    const ElementMatrix L_ref = symmetric_velocity_coupling(
+        t, kH, 6, [](const BasisAtPoint& x, int b) { return x.N[b]; },
+        [](const BasisAtPoint& x, const VectorBasis& v) { return v.value.dot(x.g.nu); });
     EXPECT_LT(relative_difference(L, L_ref), 1e-13) << "element " << t;
   }
 }

@@ -96,7 +96,9 @@ void CheckpointTest::expect_bitwise_restart(const SurfaceMeshData& surface,
 
   expect_same_state(a.state(), restarted.state());
   EXPECT_EQ(ca.tau(), cr.tau());
-  if (time_step.adaptive) EXPECT_NE(a.diagnostics().tau, 0.01);  // the controller changed tau
+  if (time_step.adaptive) {
+    EXPECT_NE(a.diagnostics().tau, 0.01);  // the controller did change tau on the way
+  }
   // The diagnostics files agree except for the wall-time columns (named *_s).
   const auto strip_times = [](const std::string& csv) {
     std::string out, line;
