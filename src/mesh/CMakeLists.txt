@@ -3,6 +3,7 @@ add_library(vesicle_mesh STATIC
   icosphere.cpp
   ellipsoid.cpp
   torus.cpp
+  exact_surface.cpp
   mesh_quality.cpp
   surface_folds.cpp
   newest_vertex_bisection.cpp

@@ -178,10 +178,14 @@ void Simulation::set_initial_fields() {
 const StepDiagnostics& Simulation::initialize() {
   const ModelParameters& par = settings_.model;
   set_initial_fields();
-  // The refined mesh is relaxed and the fields set again on its nodes, whose band may differ a
-  // little from the coarse one's: repeat while the mesh changes.
+  // The refined mesh is put on the exact initial surface (if known), relaxed, and the fields set
+  // again on its nodes, whose band may differ a little from the coarse one's: repeat while the
+  // mesh changes.
   for (int round = 0; adaptation_ && round < kMaxInitialAdaptations; ++round) {
     if (!adaptation_->refine(surface_, fields_).changed()) break;
+    if (const SurfaceRetraction& exact = settings_.adaptation->initial_surface) {
+      surface_.set_nodes(place_on_surface(surface_.mesh(), surface_.geometry().nodes(), exact));
+    }
     set_initial_fields();
   }
   const SurfaceGeometry& geometry = surface_.geometry();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "mesh/exact_surface.hpp"
 #include "models/cahn_hilliard_step.hpp"
 #include "models/surface_adaptation.hpp"
 #include "models/surface_flow_step.hpp"
@@ -20,6 +21,9 @@ enum class InitialPhase { phi0, phi1, constant };
 struct MeshAdaptationSettings {
   MarkingParameters marking;
   int interval = 10;  ///< adapt every this many steps, and whenever the interface leaves the band
+  /// The exact initial surface, if known: the initial adaptation puts its nodes on it (else they
+  /// stay on the base mesh's P2 surface, with the base mesh's curvature error in the band).
+  SurfaceRetraction initial_surface;
 };
 
 /// Everything a simulation needs besides the surface (the surface comes from cli/ or a test).

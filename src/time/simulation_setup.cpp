@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "io/mesh_reader.hpp"
 #include "mesh/ellipsoid.hpp"
+#include "mesh/exact_surface.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/torus.hpp"
 
@@ -10,20 +11,23 @@ namespace vesicle {
 
 namespace {
 
+Vec3 ellipsoid_axes(const Config& c) {
+  const Real v = c.get_real("ellipsoid_reduced_volume");
+  if (v > 0) {
+    return spheroid_semi_axes(v, c.get_string("ellipsoid_spheroid") == "oblate"
+                                     ? SpheroidShape::oblate
+                                     : SpheroidShape::prolate);
+  }
+  return {c.get_real("ellipsoid_a"), c.get_real("ellipsoid_b"), c.get_real("ellipsoid_c")};
+}
+
 SurfaceMeshData make_surface(const Config& c) {
   const std::string& kind = c.get_string("surface");
   const int level = static_cast<int>(c.get_int("level"));
   if (kind == "icosphere") return make_icosphere(level, c.get_real("radius"));
   if (kind == "ellipsoid") {
-    const Real v = c.get_real("ellipsoid_reduced_volume");
-    if (v > 0) {
-      const Vec3 axes = spheroid_semi_axes(
-          v, c.get_string("ellipsoid_spheroid") == "oblate" ? SpheroidShape::oblate
-                                                             : SpheroidShape::prolate);
-      return make_ellipsoid(level, axes[0], axes[1], axes[2]);
-    }
-    return make_ellipsoid(level, c.get_real("ellipsoid_a"), c.get_real("ellipsoid_b"),
-                          c.get_real("ellipsoid_c"));
+    const Vec3 axes = ellipsoid_axes(c);
+    return make_ellipsoid(level, axes[0], axes[1], axes[2]);
   }
   if (kind == "torus") {
     return make_torus(c.get_real("torus_R"), c.get_real("torus_r"),
@@ -35,6 +39,18 @@ SurfaceMeshData make_surface(const Config& c) {
   } catch (const Error& e) {
     VESICLE_THROW(c.describe("mesh_file") << ": " << e.what());
   }
+}
+
+// The analytic surface the surface keys describe; none for a mesh_file.
+SurfaceRetraction exact_surface(const Config& c) {
+  const std::string& kind = c.get_string("surface");
+  if (kind == "icosphere") return sphere_retraction(c.get_real("radius"));
+  if (kind == "ellipsoid") {
+    const Vec3 axes = ellipsoid_axes(c);
+    return ellipsoid_retraction(axes[0], axes[1], axes[2]);
+  }
+  if (kind == "torus") return torus_retraction(c.get_real("torus_R"), c.get_real("torus_r"));
+  return {};
 }
 
 ReducedModel reduced_model(const std::string& name) {
@@ -53,6 +69,7 @@ InitialPhase initial_phase(const std::string& name) {
 }  // namespace
 
 SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMeshData> surface) {
+  const bool surface_from_keys = !surface;
   SimulationSetup setup{surface ? std::move(*surface) : make_surface(c), {}, {}, {}};
   setup.output_interval = static_cast<int>(c.get_int("output_interval"));
   ModelParameters& m = setup.settings.model;
@@ -99,6 +116,7 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
     mark.curvature_bound = c.get_real("adapt_curvature_bound");
     mark.max_generation = 2 * static_cast<int>(c.get_int("adapt_max_level") - c.get_int("level"));
     mark.min_angle_degrees = c.get_real("adapt_swap_angle");
+    if (surface_from_keys) a.initial_surface = exact_surface(c);
     s.adaptation = a;
   }
 

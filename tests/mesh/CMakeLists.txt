@@ -8,4 +8,5 @@ vesicle_add_test(mesh_test LABEL quick
     mesh_quality_test.cpp
     newest_vertex_bisection_test.cpp
     edge_swap_test.cpp
+    exact_surface_test.cpp
   LIBS vesicle_mesh GTest::gmock)

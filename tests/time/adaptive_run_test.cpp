@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "mesh/exact_surface.hpp"
 #include "mesh/icosphere.hpp"
 #include "run_fixtures.hpp"
 #include "time/run_loop.hpp"
@@ -18,6 +19,48 @@ namespace {
 // through the band's buffer about every third step.
 SimulationSettings rotating() {
   return testing::rotating_with_adaptation(testing::coarse_settings(0.02), 0.05, 2, 4, 1, 0.05);
+}
+
+// The largest |K - 1| of the P2 map over the finest (band) elements of the initial mesh.
+Real band_curvature_error(const Simulation& simulation) {
+  const SurfaceGeometry& g = simulation.surface().geometry();
+  const std::vector<int> generation = simulation.adaptation()->generations();
+  const int finest = *std::max_element(generation.begin(), generation.end());
+  Real e = 0;
+  for (Index t = 0; t < g.n_elements(); ++t) {
+    if (generation[static_cast<std::size_t>(t)] != finest) continue;
+    for (Index q = 0; q < g.n_quadrature_points(); ++q) e = std::max(e, std::abs(g.at(t, q).K - 1));
+  }
+  return e;
+}
+
+// A level-1 sphere whose band is refined four times at t = 0 (to level 3 in the band): on the
+// P2 surface of the base mesh the band keeps the base mesh's curvature error; with the initial
+// surface given, its nodes are on the sphere and the error is of the size of the uniform level-3
+// mesh's. Measured (after the pre-relaxation): 0.284 on the base mesh's P2 surface, 0.071 on the
+// sphere (0.050 before the relaxation), 0.021 on the uniform level-3 icosphere, whose regular
+// elements the bisected band's are not.
+TEST(AdaptiveRun, TheInitialBandIsPlacedOnTheExactSurface) {
+  SimulationSettings s = testing::rotating_with_adaptation(testing::coarse_settings(0.01), 0.05, 0, 10, 1, 0.2);
+  s.adaptation->marking.max_generation = 4;
+  Simulation on_p2(make_icosphere(1), s);
+  on_p2.initialize();
+  s.adaptation->initial_surface = sphere_retraction(1);
+  Simulation on_sphere(make_icosphere(1), s);
+  on_sphere.initialize();
+  const Real uniform = [] {
+    const DiscreteSurface level3(make_icosphere(3), triangle_quadrature(8), ShapeOperatorMethod::p2_map);
+    Real e = 0;
+    for (Index t = 0; t < level3.geometry().n_elements(); ++t)
+      for (Index q = 0; q < level3.geometry().n_quadrature_points(); ++q)
+        e = std::max(e, std::abs(level3.geometry().at(t, q).K - 1));
+    return e;
+  }();
+  const Real p2 = band_curvature_error(on_p2), exact = band_curvature_error(on_sphere);
+  std::printf("max |K - 1| in the band: on the P2 surface %.3g, on the sphere %.3g, uniform %.3g\n",
+              p2, exact, uniform);
+  EXPECT_LT(exact, 0.35 * p2);
+  EXPECT_LT(exact, 5 * uniform);
 }
 
 // Measured (12 steps): the mesh changes before steps 4, 7 and 10 (336 -> 356 triangles); |r^n|
