@@ -31,7 +31,8 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("constraint_force", d.constraint_force), f("constraint_torque", d.constraint_torque);
   f("constraint_power", d.constraint_power);
   f("osmotic_pressure", d.osmotic_pressure), f("osmotic_power", d.osmotic_power);
-  f("K_min", d.K_min), f("K_max", d.K_max), f("H_min", d.H_min), f("H_max", d.H_max);
+  f("K_min", d.K_min), f("K_max", d.K_max), f("K_min_B", d.K_min_B), f("K_max_B", d.K_max_B);
+  f("H_min", d.H_min), f("H_max", d.H_max);
   f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
   f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
   f("H_mean_phase_plus", d.H_mean_phase_plus), f("min_angle", d.min_angle);
@@ -87,8 +88,8 @@ void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
   d.volume = geometry.volume();
   d.reduced_volume = vesicle::reduced_volume(d.volume, d.area);
   d.phi_integral = integral(geometry, fields.phi);
-  d.K_min = std::numeric_limits<Real>::infinity();
-  d.K_max = -d.K_min;
+  d.K_min = d.K_min_B = std::numeric_limits<Real>::infinity();
+  d.K_max = d.K_max_B = -d.K_min;
   Real trB_minus_H = 0, area_minus = 0, area_plus = 0;
   d.H_int_phase_minus = d.H_int_phase_plus = 0;
   const bool has_H = fields.H.size() > 0;
@@ -98,9 +99,11 @@ void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
       const QuadraturePointGeometry& g = geometry.at(t, q);
       const Mat3& Bq = B.at(t, q);
       const Real trB = Bq.trace();
-      const Real K = 0.5 * (trB * trB - Bq.squaredNorm());
-      d.K_min = std::min(d.K_min, K);
-      d.K_max = std::max(d.K_max, K);
+      const Real K_B = 0.5 * (trB * trB - Bq.squaredNorm());
+      d.K_min_B = std::min(d.K_min_B, K_B);
+      d.K_max_B = std::max(d.K_max_B, K_B);
+      d.K_min = std::min(d.K_min, g.K);
+      d.K_max = std::max(d.K_max, g.K);
       const auto& N = geometry.tables().p2_values[q];
       Real phi = 0, H = 0;
       for (int a = 0; a < 6; ++a) {

@@ -42,7 +42,12 @@ struct StepDiagnostics {
   /// volume_constraint: the multiplier lambda of step n (an osmotic pressure, force lambda nu)
   /// and its power lambda int u^n . nu on S^{n-1} (FlowStepResult)
   Real osmotic_pressure = 0, osmotic_power = 0;
-  Real K_min = 0, K_max = 0; ///< Gaussian curvature of B_h over the quadrature points
+  /// Gaussian curvature of the discrete surface S^n itself (its P2 map) over the quadrature
+  /// points: the critical-time criterion. That of B_h (K_min_B, K_max_B) is the same with
+  /// shape_operator = p2_map; the projected normal's resolves the normal's kinks at element edges
+  /// and scatters on adapted meshes (docs/results/adaptive_meshes.md).
+  Real K_min = 0, K_max = 0;
+  Real K_min_B = 0, K_max_B = 0;  ///< Gaussian curvature of B_h over the quadrature points
   Real H_min = 0, H_max = 0; ///< nodal values of the mean curvature unknown H_h
   Real trB_minus_H_l2 = 0;   ///< ||tr B_h - H_h||_{L2}
   Real H_int_phase_minus = 0, H_int_phase_plus = 0;    ///< int_{phi<0} H_h, int_{phi>0} H_h
