@@ -1,15 +1,17 @@
 // An adapted run against the uniform run of the same interface spacing (MODEL.md 8 "What stays
 // true"): phi0 at the equilibrium steepness alpha = 1/(sqrt 2 eps), Re 3, k 0.02, eps 0.05 with
 // the incremental redistribution, to t = 0.1, on the uniform level-4 icosphere (h/2 = 0.83 eps)
-// and on a level-2 base adapted to h/2 <= 0.83 eps in the band. E_K, E_GL and the smallest nodal K
-// agree to the uniform run's own discretization error; the smallest K over the quadrature points
-// (the diagnostics' K_min) does not, which is open (docs/results/adaptive_meshes.md). Minutes:
+// and on a level-2 base adapted to h/2 <= 0.83 eps in the band (its nodes on the sphere at t = 0,
+// as `vesicle run` places them). E_K, E_GL and the smallest K of the P2 surface (K_min, at the
+// quadrature points; and at the nodes) agree to the uniform run's own discretization error; that
+// of the projected-normal B_h (K_min_B) does not (docs/results/adaptive_meshes.md). Minutes:
 // validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "mesh/exact_surface.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "time/simulation.hpp"
@@ -56,22 +58,26 @@ TEST(AdaptedRunValidation, MatchesTheUniformRunOfTheSameInterfaceSpacing) {
   a.marking.curvature_bound = 1;
   a.marking.max_generation = 12;
   a.marking.min_angle_degrees = 15;
+  a.initial_surface = sphere_retraction(1);
   adapted_settings.adaptation = a;
   Simulation adapted(make_icosphere(2), adapted_settings);
   const Final u = run_to(uniform, 0.1);
   const Final f = run_to(adapted, 0.1);
   std::printf("t = 0.1: uniform (%ld triangles) E_K %.6g E_GL %.6g min K nodes %.6g quadrature "
-              "%.6g; adapted (%ld) E_K %.6g E_GL %.6g min K nodes %.6g quadrature %.6g\n",
+              "%.6g (B_h %.6g); adapted (%ld) E_K %.6g E_GL %.6g min K nodes %.6g quadrature %.6g "
+              "(B_h %.6g)\n",
               static_cast<long>(u.triangles), u.d.E_K, u.d.E_GL, u.nodal_K_min, u.d.K_min,
-              static_cast<long>(f.triangles), f.d.E_K, f.d.E_GL, f.nodal_K_min, f.d.K_min);
+              u.d.K_min_B, static_cast<long>(f.triangles), f.d.E_K, f.d.E_GL, f.nodal_K_min,
+              f.d.K_min, f.d.K_min_B);
   EXPECT_LT(f.triangles, u.triangles);
   // From level 4 to 5 at t = 0.2, E_K moves by 0.5 %, E_GL by 0.12 % and min K by 0.05 (K of
-  // the unit sphere is 1; docs/results/interface_resolution.md). Measured at t = 0.1: E_K
-  // -0.31 %, E_GL -0.07 %, nodal min K -0.547 against -0.565 (0.018), quadrature min K -0.660
-  // against -0.802 (0.14); at t = 0.2 E_K +0.25 %, E_GL -0.09 %, quadrature min K -18 %.
+  // the unit sphere is 1; docs/results/interface_resolution.md). Measured at t = 0.1 (3,064
+  // triangles against 5,120): E_K -0.34 %, E_GL -0.06 %, K_min -0.588 against -0.553 (0.035),
+  // nodal min K -0.561 against -0.547; B_h's K_min_B -0.798 against -0.660 (0.14).
   EXPECT_LT(relative(f.d.E_K, u.d.E_K), 0.01);
   EXPECT_LT(relative(f.d.E_GL, u.d.E_GL), 0.01);
   EXPECT_LT(std::abs(f.nodal_K_min - u.nodal_K_min), 0.05);
+  EXPECT_LT(std::abs(f.d.K_min - u.d.K_min), 0.05);
 }
 
 }  // namespace
