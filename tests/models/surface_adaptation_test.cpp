@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "mesh/ellipsoid.hpp"
+#include "mesh/exact_surface.hpp"
 #include "mesh/icosphere.hpp"
 #include "models/energies.hpp"
 #include "models/initial_conditions.hpp"
@@ -148,6 +150,68 @@ TEST(SurfaceAdaptation, ACorruptHistoryIsRefusedByName) {
   h = a.history();
   h[6] = 1 << 30;  // a vertex of the first element
   EXPECT_THROW(NewestVertexBisection::from_history(h, "h"), Error);
+}
+
+// Gaussian curvature of the ellipsoid (a, b, c) at a point of it.
+Real ellipsoid_K(const Vec3& x, const Vec3& axes) {
+  const Real s = x.cwiseQuotient(axes.cwiseAbs2()).squaredNorm();
+  const Real abc = axes.prod();
+  return 1 / (abc * abc * s * s);
+}
+
+struct CurvatureErrors {
+  Real p2_map = 0, projected_normal = 0;  ///< max |K_h - K| over the quadrature points, |x| < 0.1
+};
+
+CurvatureErrors band_curvature_errors(const DiscreteSurface& s, const Vec3& axes) {
+  CurvatureErrors e;
+  const SurfaceGeometry& g = s.geometry();
+  for (Index t = 0; t < g.n_elements(); ++t) {
+    for (Index q = 0; q < g.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& p = g.at(t, q);
+      if (std::abs(p.x[0]) > 0.1) continue;
+      const Real K = ellipsoid_K(p.x, axes);
+      const Mat3& B = s.shape_operator().at(t, q);
+      const Real K_B = 0.5 * (B.trace() * B.trace() - B.squaredNorm());
+      e.p2_map = std::max(e.p2_map, std::abs(p.K - K));
+      e.projected_normal = std::max(e.projected_normal, std::abs(K_B - K));
+    }
+  }
+  return e;
+}
+
+// Why K_min is the P2 map's: refinement keeps the P2 surface, so the refined band keeps the base
+// mesh's curvature error in the P2 map's K, but its normal still has the base mesh's kinks at the
+// old edges, and the projected normal of the finer mesh resolves them as curvature: its error
+// grows with every refinement. With the nodes placed on the ellipsoid both converge (order 2).
+// Measured (level-2 ellipsoid (1.2, 1, 0.8), band |x| < 0.1, generations 2 / 4 / 6): P2-placed,
+// P2 map 0.082 / 0.088 / 0.092, projected normal 0.067 / 0.152 / 0.384; on the ellipsoid,
+// P2 map 0.050 / 0.013 / 0.0033, projected normal 0.010 / 0.0029 / 0.0007.
+TEST(SurfaceAdaptation, RefinementKeepsTheP2MapsCurvatureAndTheProjectedNormalSeesTheKinks) {
+  const Vec3 axes(1.2, 1.0, 0.8);
+  CurvatureErrors previous_kept, previous_placed;
+  for (int generation = 2; generation <= 6; generation += 2) {
+    DiscreteSurface s(make_ellipsoid(2, axes[0], axes[1], axes[2]), rule(),
+                      ShapeOperatorMethod::projected_normal);
+    SurfaceFields f = fields_for(s, 20, 0);
+    SurfaceAdaptation adaptation(s, band(1e-3, generation));
+    adaptation.refine(s, f);
+    const CurvatureErrors kept = band_curvature_errors(s, axes);
+    s.set_nodes(place_on_surface(s.mesh(), s.geometry().nodes(),
+                                 ellipsoid_retraction(axes[0], axes[1], axes[2])));
+    const CurvatureErrors placed = band_curvature_errors(s, axes);
+    std::printf("generation %d: kept P2 map %.3g projected %.3g; placed P2 map %.3g projected %.3g\n",
+                generation, kept.p2_map, kept.projected_normal, placed.p2_map,
+                placed.projected_normal);
+    if (generation > 2) {
+      EXPECT_NEAR(kept.p2_map, previous_kept.p2_map, 0.2 * previous_kept.p2_map);
+      EXPECT_GT(kept.projected_normal, 1.5 * previous_kept.projected_normal);
+      EXPECT_GT(std::log2(previous_placed.p2_map / placed.p2_map), 1.5);
+      EXPECT_GT(std::log2(previous_placed.projected_normal / placed.projected_normal), 1.5);
+    }
+    previous_kept = kept;
+    previous_placed = placed;
+  }
 }
 
 }  // namespace
