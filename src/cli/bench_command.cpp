@@ -269,8 +269,12 @@ nlohmann::json bench_level(const BenchOptions& options, int level, const fs::pat
   const SimulationSetup setup = make_simulation_setup(config);
   const TriangleMesh& mesh = setup.surface.mesh;
   const Index unknowns_flow = SurfaceFlowStep::system_size(mesh, setup.settings.model);
+  const ModelParameters& model = setup.settings.model;
+  // The overdamped limit solves Cahn-Hilliard inside the flow system.
   const Index unknowns_ch =
-      setup.settings.model.has_phase_field() ? CahnHilliardStep::system_size(mesh) : 0;
+      model.has_phase_field() && !SurfaceFlowStep::solves_phase_field(model)
+          ? CahnHilliardStep::system_size(mesh)
+          : 0;
   if (!options.json) {
     fmt::print("level {}: {} triangles, flow system {} unknowns, Cahn-Hilliard {}; {} steps of "
                "tau = {}\n",

@@ -105,9 +105,14 @@ Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u) {
   });
 }
 
+Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u,
+                    const ModelParameters& parameters) {
+  return parameters.has_inertia() ? kinetic_energy(geometry, u) : 0.0;
+}
+
 Real total_energy(const SurfaceGeometry& geometry, const SurfaceFields& fields,
                   const ModelParameters& parameters) {
-  Real E = kinetic_energy(geometry, fields.u);
+  Real E = kinetic_energy(geometry, fields.u, parameters);
   if (parameters.has_phase_field()) E += ginzburg_landau_energy(geometry, fields.phi, parameters);
   if (fields.H.size()) E += helfrich_energy(geometry, fields.phi, fields.H, parameters);
   return E;

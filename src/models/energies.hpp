@@ -24,8 +24,14 @@ Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const Vec
 /// E_K = int |u|^2 / 2, u a component-blocked (P2)^3 field.
 Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u);
 
-/// E_K + E_GL + E_H of the fields on this surface, as measured in the diagnostics: E_GL only
-/// with a phase field, E_H only with a mean curvature unknown (fields.H not empty).
+/// The kinetic energy of the model: E_K, and 0 without inertia (the overdamped limit, where u
+/// is a rate of the energy's descent, not a state).
+Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u,
+                    const ModelParameters& parameters);
+
+/// E_K + E_GL + E_H of the fields on this surface, as measured in the diagnostics: E_K only
+/// with inertia, E_GL only with a phase field, E_H only with a mean curvature unknown
+/// (fields.H not empty).
 Real total_energy(const SurfaceGeometry& geometry, const SurfaceFields& fields,
                   const ModelParameters& parameters);
 

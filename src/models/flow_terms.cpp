@@ -14,15 +14,19 @@ Eigen::Matrix<double, 3, 18> normal_component_gradients(const BasisAtPoint& x) {
   return grad_vn;
 }
 
-void add_momentum(ElementMatrix& L, ElementVector& r, const BasisAtPoint& x, int u, Real tau,
-                  Real gamma, const Vec3& w, const Vec3& u_old) {
-  // time derivative, friction and the advection grad_w u (componentwise): the same for all i
+void add_material_derivative(ElementMatrix& L, ElementVector& r, const BasisAtPoint& x, int u,
+                             Real tau, const Vec3& w, const Vec3& u_old) {
+  // time derivative and the advection grad_w u (componentwise): the same for all i
   const Vec6 NJ = x.JxW * x.N;
-  const Mat66 uu = (1.0 / tau + gamma) * x.NN + NJ * (x.G.transpose() * w).transpose();
+  const Mat66 uu = (1.0 / tau) * x.NN + NJ * (x.G.transpose() * w).transpose();
   for (int i = 0; i < 3; ++i) {
     L.block<6, 6>(u + 6 * i, u + 6 * i) += uu;
     for (int a = 0; a < 6; ++a) r[u + 6 * i + a] += x.JxW * x.N[a] * u_old[i] / tau;
   }
+}
+
+void add_friction(ElementMatrix& L, const BasisAtPoint& x, int u, Real gamma) {
+  for (int i = 0; i < 3; ++i) L.block<6, 6>(u + 6 * i, u + 6 * i) += gamma * x.NN;
 }
 
 void add_viscous(ElementMatrix& L, const BasisAtPoint& x, int u, Real Re) {
@@ -51,6 +55,19 @@ void add_phase_field_force(ElementVector& r, const BasisAtPoint& x, int u, Real 
                            const Vec3& grad_phi) {
   for (int i = 0; i < 3; ++i) {
     for (int a = 0; a < 6; ++a) r[u + 6 * i + a] += x.JxW * mu * grad_phi[i] * x.N[a];
+  }
+}
+
+void add_phase_field_force_coupling(ElementMatrix& L, const BasisAtPoint& x, int u, int mu,
+                                    const Vec3& grad_phi) {
+  for (int i = 0; i < 3; ++i) L.block<6, 6>(u + 6 * i, mu) -= grad_phi[i] * x.NN;
+}
+
+void add_transport_coupling(ElementMatrix& L, const BasisAtPoint& x, int phi, int u, int Y,
+                            Real tau, const Vec3& grad_phi) {
+  for (int i = 0; i < 3; ++i) {
+    L.block<6, 6>(phi, u + 6 * i) += (tau * grad_phi[i]) * x.NN;
+    L.block<6, 6>(phi, Y + 6 * i) -= grad_phi[i] * x.NN;
   }
 }
 

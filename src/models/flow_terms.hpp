@@ -24,10 +24,14 @@ struct PhaseAtPoint {
 /// (column 6 i + a), with the shape operator B of the P2 map (MODEL.md 1).
 Eigen::Matrix<double, 3, 18> normal_component_gradients(const BasisAtPoint& x);
 
-/// Material derivative and friction: (u/tau + gamma u + grad_w u, v) on (u, u), one scalar
-/// block per component, and (u^{n-1}/tau, v) in r; w is the lagged relative velocity.
-void add_momentum(ElementMatrix& L, ElementVector& r, const BasisAtPoint& x, int u, Real tau,
-                  Real gamma, const Vec3& w, const Vec3& u_old);
+/// Material derivative: (u/tau + grad_w u, v) on (u, u), one scalar block per component, and
+/// (u^{n-1}/tau, v) in r; w is the lagged relative velocity.
+void add_material_derivative(ElementMatrix& L, ElementVector& r, const BasisAtPoint& x, int u,
+                             Real tau, const Vec3& w, const Vec3& u_old);
+
+/// Friction: gamma (u, v) on (u, u), one scalar block per component (in the overdamped limit,
+/// gamma = 1, all that is left of the momentum equation's left side).
+void add_friction(ElementMatrix& L, const BasisAtPoint& x, int u, Real gamma);
 
 /// Viscous stress: (2/Re) (sigma(u), grad_P v) on (u, u). Rigid motions (translations and
 /// rotations x -> omega x X of the discrete surface) are its null space.
@@ -40,6 +44,18 @@ void add_pressure(ElementMatrix& L, const BasisAtPoint& x, int u, int p);
 /// Tangential phase-field force b_T: (mu^n grad phi^n, v) in r.
 void add_phase_field_force(ElementVector& r, const BasisAtPoint& x, int u, Real mu,
                            const Vec3& grad_phi);
+
+/// Tangential phase-field force b_T with mu the unknown (the overdamped limit's coupled step):
+/// -(mu grad phi, v) on (u, mu), grad phi = grad_S phi^{n-1}.
+void add_phase_field_force_coupling(ElementMatrix& L, const BasisAtPoint& x, int u, int mu,
+                                    const Vec3& grad_phi);
+
+/// Transport of phi by the relative velocity w = u^n - Y^n/tau in the Cahn-Hilliard rows (times
+/// tau, as add_phase_transport) of the overdamped limit's coupled step: tau (u . grad phi, psi) on
+/// (phi, u) and -(Y . grad phi, psi) on (phi, Y), grad phi = grad_S phi^{n-1}. With
+/// add_phase_field_force_coupling, tested by mu^n and u^n, the two powers cancel exactly.
+void add_transport_coupling(ElementMatrix& L, const BasisAtPoint& x, int phi, int u, int Y,
+                            Real tau, const Vec3& grad_phi);
 
 /// Helfrich part of b_N with f = k (H - H0) = k H + f0, f0 = -k H0: the implicit part
 /// -(grad(k H), grad(v.nu)) + (k H beta, v.nu) on (u, H), and

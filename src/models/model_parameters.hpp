@@ -23,7 +23,11 @@ enum class ReducedModel {
   full,                  ///< two-phase fluid deformable surface
   one_component,         ///< fluid deformable surface, phi constant, no Cahn-Hilliard step
   stationary_two_phase,  ///< surface Navier-Stokes-Cahn-Hilliard on a fixed surface (u.nu = 0)
-  stationary_one_phase   ///< surface Navier-Stokes on a fixed surface (u.nu = 0)
+  stationary_one_phase,  ///< surface Navier-Stokes on a fixed surface (u.nu = 0)
+  /// the overdamped limit gamma -> infinity of the full model (paper appendix): the phase field
+  /// on a moving surface with u = -grad_S p - p H nu + b_T + b_N, div_P u = 0 (no inertia, no
+  /// viscosity, friction 1); sigma, k, m are the rescaled sigma~, k~, m~ of the paper
+  overdamped
 };
 
 struct ModelParameters {
@@ -51,11 +55,19 @@ struct ModelParameters {
   /// energy 2 sqrt 2 / 3 per unit length (MODEL.md 2; the paper's "3/2 sqrt 2" is a typo).
   Real s_tilde() const { return 3.0 / (2.0 * std::sqrt(2.0)) * sigma; }
   bool has_phase_field() const {
-    return model == ReducedModel::full || model == ReducedModel::stationary_two_phase;
+    return model == ReducedModel::full || model == ReducedModel::stationary_two_phase ||
+           model == ReducedModel::overdamped;
   }
   bool surface_moves() const {
-    return model == ReducedModel::full || model == ReducedModel::one_component;
+    return model == ReducedModel::full || model == ReducedModel::one_component ||
+           model == ReducedModel::overdamped;
   }
+  /// The material derivative of u and the viscous stress are in the momentum equation, and the
+  /// kinetic energy E_K in the total energy: every model but the overdamped limit.
+  bool has_inertia() const { return model != ReducedModel::overdamped; }
+  /// The friction coefficient of the momentum equation: gamma, and 1 in the overdamped limit
+  /// (time is rescaled by the friction there, paper appendix).
+  Real friction() const { return has_inertia() ? gamma : 1.0; }
 };
 
 }  // namespace vesicle

@@ -9,6 +9,7 @@
 #include "geometry/nodal_normals.hpp"
 #include "linalg/make_linear_solver.hpp"
 #include "models/bgn_defect.hpp"
+#include "models/cahn_hilliard_terms.hpp"
 #include "models/flow_terms.hpp"
 
 namespace vesicle {
@@ -17,9 +18,11 @@ namespace {
 
 // Field indices of the two layouts.
 constexpr Index kU = 0, kP = 1, kH = 2, kY = 3;  // moving: u, p, H, Y
+constexpr Index kPhi = 4, kMu = 5;               // overdamped: u, p, H, Y, phi, mu
 constexpr Index kLambda = 2;                     // stationary: u, p, lambda
 
-std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving) {
+std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving,
+                                          bool with_phase) {
   std::vector<BlockCoupling> c = all_components(layout, kU, kU);
   auto append = [&c](const std::vector<BlockCoupling>& more) {
     c.insert(c.end(), more.begin(), more.end());
@@ -32,6 +35,14 @@ std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving
     append(all_components(layout, kH, kY));
     append(all_components(layout, kY, kH));
     append(diagonal_components(layout, kY, kY));
+    if (with_phase) {
+      for (Index r : {kPhi, kMu}) {
+        for (Index c : {kPhi, kMu}) append(all_components(layout, r, c));
+      }
+      append(all_components(layout, kPhi, kU));
+      append(all_components(layout, kPhi, kY));
+      append(all_components(layout, kU, kMu));
+    }
   } else {
     append(all_components(layout, kU, kLambda));
     append(all_components(layout, kLambda, kU));
@@ -39,18 +50,23 @@ std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving
   return c;
 }
 
-BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1, bool moving) {
+BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1, bool moving,
+                        bool with_phase) {
+  if (with_phase) {
+    return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"H", &p2, 1}, {"Y", &p2, 3},
+                        {"phi", &p2, 1}, {"mu", &p2, 1}});
+  }
   if (moving) return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"H", &p2, 1}, {"Y", &p2, 3}});
   return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"lambda", &p2, 1}});
 }
 
 }  // namespace
 
-SurfaceFlowStep::System::System(const TriangleMesh& mesh, bool moving)
+SurfaceFlowStep::System::System(const TriangleMesh& mesh, bool moving, bool with_phase)
     : p2(mesh, LagrangeOrder::P2),
       p1(mesh, LagrangeOrder::P1),
-      layout(make_layout(p2, p1, moving)),
-      matrix(layout, flow_couplings(layout, moving)) {}
+      layout(make_layout(p2, p1, moving, with_phase)),
+      matrix(layout, flow_couplings(layout, moving, with_phase)) {}
 
 SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
                                  const ModelParameters& parameters,
@@ -58,7 +74,8 @@ SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
     : surface_(&surface),
       parameters_(parameters),
       moving_(parameters.surface_moves()),
-      system_(std::make_unique<System>(surface.mesh(), moving_)),
+      with_phase_(solves_phase_field(parameters)),
+      system_(std::make_unique<System>(surface.mesh(), moving_, with_phase_)),
       topology_revision_(surface.topology_revision()),
       solver_(std::move(solver)) {
   VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
@@ -66,7 +83,7 @@ SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
 
 void SurfaceFlowStep::follow_topology() {
   if (surface_->topology_revision() == topology_revision_) return;
-  system_ = std::make_unique<System>(surface_->mesh(), moving_);
+  system_ = std::make_unique<System>(surface_->mesh(), moving_, with_phase_);
   topology_revision_ = surface_->topology_revision();
   pattern_analyzed_ = false;
   last_solution_.resize(0);
@@ -75,8 +92,12 @@ void SurfaceFlowStep::follow_topology() {
 
 Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
   const Index n2 = mesh.n_p2_nodes(), n1 = mesh.n_vertices();
-  return parameters.surface_moves() ? 7 * n2 + n1 + eliminable_constraints(parameters)
-                                    : 4 * n2 + n1 + 1;
+  if (!parameters.surface_moves()) return 4 * n2 + n1 + 1;
+  return (solves_phase_field(parameters) ? 9 : 7) * n2 + n1 + eliminable_constraints(parameters);
+}
+
+bool SurfaceFlowStep::solves_phase_field(const ModelParameters& parameters) {
+  return parameters.has_phase_field() && !parameters.has_inertia();
 }
 
 int SurfaceFlowStep::eliminable_constraints(const ModelParameters& parameters) {
@@ -100,6 +121,9 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
   const int H = moving_ ? layout.element_offset(kH) : -1;
   const int Y = moving_ ? layout.element_offset(kY) : -1;
   const int lambda = moving_ ? -1 : layout.element_offset(kLambda);
+  const int phi = with_phase_ ? layout.element_offset(kPhi) : -1;
+  const int mu = with_phase_ ? layout.element_offset(kMu) : -1;
+  const bool bending_potential = with_phase_ && in.H_old != nullptr;
   matrix.set_zero();
   rhs_ = VecX::Zero(layout.size());
   p1_mass_ = VecX::Zero(p1.n_dofs());
@@ -113,6 +137,7 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
     const Vec6 mu_e = element_values(*in.mu, dofs);
     const Eigen::Matrix<double, 6, 3> uold_e = element_vectors(*in.u_old, n2, dofs);
     const Eigen::Matrix<double, 6, 3> w_e = element_vectors(*in.w, n2, dofs);
+    const Vec6 H_old_e = bending_potential ? element_values(*in.H_old, dofs) : Vec6::Zero();
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
       PhaseAtPoint ph;
@@ -122,11 +147,28 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
       ph.dk = par.k.derivative(ph.phi);
       ph.H0 = par.H0.value(ph.phi);
       ph.dH0 = par.H0.derivative(ph.phi);
-      add_momentum(L, r, x, u, in.tau, par.gamma, w_e.transpose() * x.N,
-                   uold_e.transpose() * x.N);
-      add_viscous(L, x, u, par.Re);
+      if (par.has_inertia()) {
+        add_material_derivative(L, r, x, u, in.tau, w_e.transpose() * x.N,
+                                uold_e.transpose() * x.N);
+        add_viscous(L, x, u, par.Re);
+      }
+      if (par.friction() != 0) add_friction(L, x, u, par.friction());
       add_pressure(L, x, u, p);
-      if (phase) add_phase_field_force(r, x, u, x.N.dot(mu_e), ph.grad_phi);
+      if (with_phase_) {
+        // Cahn-Hilliard (MODEL.md 3.2) about phi^{n-1}, transported by u^n - Y^n/tau, and b_T
+        // with mu^n: the phase field's coupling to the flow is implicit on both sides.
+        add_phase_transport(L, r, x, phi, in.tau, Vec3::Zero(), ph.phi);
+        add_transport_coupling(L, x, phi, u, Y, in.tau, ph.grad_phi);
+        add_mobility(L, x, phi, mu, in.tau * par.m);
+        add_chemical_potential(L, x, mu);
+        add_ginzburg_landau(L, r, x, mu, phi, par.s_tilde(), par.eps, ph.phi);
+        if (bending_potential) {
+          add_bending_potential(r, x, mu, ph.k, ph.dk, ph.H0, ph.dH0, x.N.dot(H_old_e));
+        }
+        add_phase_field_force_coupling(L, x, u, mu, ph.grad_phi);
+      } else if (phase) {
+        add_phase_field_force(r, x, u, x.N.dot(mu_e), ph.grad_phi);
+      }
       if (moving_) {
         const Mat3& B_h = B.at(t, q);
         add_bending(L, r, x, u, H, ph, B_h);
@@ -241,6 +283,10 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   if (moving_) {
     result.H = x.segment(layout.offset(kH), layout.field_size(kH));
     result.Y = x.segment(layout.offset(kY), layout.field_size(kY));
+    if (with_phase_) {
+      result.phi = x.segment(layout.offset(kPhi), layout.field_size(kPhi));
+      result.mu = x.segment(layout.offset(kMu), layout.field_size(kMu));
+    }
   } else {
     result.lambda = x.segment(layout.offset(kLambda), layout.field_size(kLambda));
   }

@@ -2,6 +2,12 @@
 // Step 2 of the scheme (MODEL.md 3.3, paper Problem 4): surface Navier-Stokes with bending and
 // Ginzburg-Landau forces, coupled implicitly to the mean curvature H and the surface update Y
 // (Barrett-Garcke-Nuernberg redistribution), one linear system for (u, p, H, Y) on S^{n-1}.
+// In the overdamped limit (ModelParameters::has_inertia false) the momentum equation loses the
+// material derivative and the viscous stress and keeps the friction (u, v): the same system
+// with the mass matrix as its (u, u) block, a Darcy-like flow u = forces - grad p on the surface,
+// and the Cahn-Hilliard equations join the system (solves_phase_field): phi is transported by
+// u^n - Y^n/tau and b_T = mu^n grad phi^{n-1}, so that their powers cancel as in the
+// continuous energy law, while the forces take phi^{n-1}.
 // On a stationary surface (MODEL.md 6) the same momentum and continuity equations are solved
 // with u.nu_h = 0 imposed by a P2 Lagrange multiplier lambda and the mean pressure fixed to zero.
 // On a moving surface with parameters.conserve_momentum, the momentum and the angular momentum
@@ -26,7 +32,9 @@ namespace vesicle {
 
 /// Inputs of one flow step, all nodal values on the current surface S^{n-1}.
 struct FlowStepInput {
-  const VecX* phi = nullptr;    ///< phi^n (P2); constant phase if the model has none
+  /// phi^n (P2); constant phase if the model has none; phi^{n-1} if the step
+  /// solves_phase_field (then the forces take phi at n-1, and mu is not read)
+  const VecX* phi = nullptr;
   const VecX* mu = nullptr;     ///< mu^n (P2)
   const VecX* u_old = nullptr;  ///< u^{n-1} (P2)^3 blocked
   const VecX* w = nullptr;      ///< relative velocity w^{n-1} = u^{n-1} - Y^{n-1}/tau, blocked
@@ -34,7 +42,8 @@ struct FlowStepInput {
   /// The momenta u^n must have when parameters.conserve_momentum is on (moving surface). A
   /// simulation passes its initial momenta times the friction decay so far (zero from rest).
   Momenta momenta{};
-  /// H^{n-1} (P2): needed on a moving surface with MeshRedistribution::incremental.
+  /// H^{n-1} (P2): needed on a moving surface with MeshRedistribution::incremental, and for
+  /// the bending part of mu when the step solves_phase_field.
   const VecX* H_old = nullptr;
   /// The enclosed volume V^0 that S^n = S^{n-1} + Y^n must have when
   /// parameters.volume_constraint is on (a simulation passes its initial volume).
@@ -44,6 +53,7 @@ struct FlowStepInput {
 /// Result of one flow step.
 struct FlowStepResult {
   VecX u, p, H, Y;  ///< H and Y are empty on a stationary surface
+  VecX phi, mu;     ///< phi^n, mu^n if the step solves_phase_field, else empty
   VecX lambda;      ///< normal-velocity multiplier (stationary surface only)
   /// conserve_momentum: |lambda| of the multipliers of the momentum and of the angular momentum
   /// constraints (the net force and torque they apply), and the power -lambda . g of their
@@ -76,7 +86,7 @@ class SurfaceFlowStep {
 
   const BlockLayout& layout() const { return system_->layout; }
   /// Unknowns of the system solve() factorizes on `mesh`: 7 n_P2 + n_P1 (u, p, H, Y) on a
-  /// moving surface, plus 6 momentum multipliers with conserve_momentum and 1 volume multiplier
+  /// moving surface (9 n_P2 + n_P1 with phi, mu if it solves_phase_field), plus 6 momentum multipliers with conserve_momentum and 1 volume multiplier
   /// with volume_constraint, 4 n_P2 + n_P1 + 1 (u, p, lambda and the mean-pressure multiplier)
   /// on a stationary one.
   static Index system_size(const TriangleMesh& mesh, const ModelParameters& parameters);
@@ -86,6 +96,11 @@ class SurfaceFlowStep {
   /// stationary surface's zero-mean pressure row borders a singular block, which must be
   /// factorized with it).
   static int eliminable_constraints(const ModelParameters& parameters);
+  /// Whether the step solves the Cahn-Hilliard equations too, in one system with the flow: in
+  /// the overdamped limit, where u responds at once to mu grad phi and the lagged transport of
+  /// a separate Cahn-Hilliard step is unstable (the tangential velocity grew by a factor 1.5
+  /// per step on the shifted ellipsoid of tests/time/overdamped_test.cpp at tau = 0.01).
+  static bool solves_phase_field(const ModelParameters& parameters);
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
   const SparseMatrix& matrix() const { return system_->matrix.matrix(); }
   const VecX& rhs() const { return rhs_; }
@@ -93,9 +108,9 @@ class SurfaceFlowStep {
  private:
   // What the connectivity determines; the layout and the matrix point into it.
   struct System {
-    System(const TriangleMesh& mesh, bool moving);
+    System(const TriangleMesh& mesh, bool moving, bool with_phase);
     ScalarSpace p2, p1;
-    BlockLayout layout;  // u, p, H, Y (moving) or u, p, lambda (stationary)
+    BlockLayout layout;  // u, p, H, Y (moving; then phi, mu with_phase) or u, p, lambda
     SystemMatrix matrix;
   };
   void follow_topology();
@@ -108,6 +123,7 @@ class SurfaceFlowStep {
   const DiscreteSurface* surface_;
   ModelParameters parameters_;
   bool moving_;
+  bool with_phase_;  // solves_phase_field(parameters_)
   std::unique_ptr<System> system_;
   std::uint64_t topology_revision_;  // of the surface when system_ was built
   bool pattern_analyzed_ = false;    // by solver_, for system_'s pattern

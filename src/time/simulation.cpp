@@ -58,7 +58,8 @@ Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
 
 void Simulation::make_solvers() {
   const ModelParameters& par = settings_.model;
-  if (par.has_phase_field()) {
+  // Without inertia the flow step solves Cahn-Hilliard too (SurfaceFlowStep::solves_phase_field).
+  if (par.has_phase_field() && !SurfaceFlowStep::solves_phase_field(par)) {
     cahn_hilliard_ = std::make_unique<CahnHilliardStep>(
         surface_, par, make_linear_solver(settings_.linear_solver));
   }
@@ -235,6 +236,15 @@ const StepDiagnostics& Simulation::step(Real tau) {
     d.ch_assembly_s = ch.assembly_seconds;
     d.ch_solve_s = ch.solve_seconds;
   }
+  // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
+  const Real decay = 1.0 / (1.0 + par.friction() * tau);
+  const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
+  const FlowStepResult flow = flow_->solve(
+      {&next.phi, &next.mu, &fields_.u, &w_, tau, target, &fields_.H, volume_});
+  if (flow.phi.size()) {
+    next.phi = flow.phi;
+    next.mu = flow.mu;
+  }
   // The energy split: each energy of the stages on S^{n-1} once, summed as total_energy does.
   const SurfaceGeometry& old_surface = surface_.geometry();
   const Real E_GL = par.has_phase_field() ? ginzburg_landau_energy(old_surface, next.phi, par) : 0;
@@ -242,12 +252,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
     return H.size() ? helfrich_energy(old_surface, next.phi, H, par) : 0.0;
   };
   const Real E_H_old = E_H(fields_.H);
-  const Real E_after_ch = kinetic_energy(old_surface, fields_.u) + E_GL + E_H_old;
-  // (2) Flow, bending and surface update on S^{n-1}; the momenta decay by friction only.
-  const Real decay = 1.0 / (1.0 + par.gamma * tau);
-  const Momenta target{decay * momenta_.linear, decay * momenta_.angular};
-  const FlowStepResult flow = flow_->solve(
-      {&next.phi, &next.mu, &fields_.u, &w_, tau, target, &fields_.H, volume_});
+  const Real E_after_ch = kinetic_energy(old_surface, fields_.u, par) + E_GL + E_H_old;
   next.u = flow.u;
   next.p = flow.p;
   d.flow_iterations = flow.iterations;
@@ -261,7 +266,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   measure_dissipation(surface_.geometry(), next, par, d);
   check_finite(d, {{"phi", &next.phi}, {"mu", &next.mu}, {"u", &next.u}, {"p", &next.p},
                    {"H", &flow.H}, {"Y", &flow.Y}});
-  const Real E_K = kinetic_energy(old_surface, next.u);
+  const Real E_K = kinetic_energy(old_surface, next.u, par);
   const Real E_after_u = E_K + E_GL + E_H_old;
   const bool moves = par.surface_moves();
   if (moves) next.H = flow.H;

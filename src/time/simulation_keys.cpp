@@ -31,13 +31,13 @@ ConfigSchema make_simulation_schema() {
                     "closed, outward-oriented triangle mesh to start from (surface = file)");
 
   s.begin_group("model");
-  s.declare_choice ("model",       "full", {"full", "one_component", "stationary_two_phase", "stationary_one_phase"},
-                    "full two-phase model, or a reduced one (MODEL.md 6): constant phi; fixed surface with u.nu = 0 with or without phase field");
+  s.declare_choice ("model",       "full", {"full", "one_component", "stationary_two_phase", "stationary_one_phase", "overdamped"},
+                    "full two-phase model, or a reduced one (MODEL.md 6): constant phi; fixed surface with u.nu = 0 with or without phase field; or the overdamped limit without hydrodynamics (paper appendix, docs/model.md): u = -grad_S p - p H nu + b_T + b_N with div_P u = 0, no inertia, no viscosity, friction 1, and sigma, k1, k2, m the rescaled sigma~, k~, m~");
   s.declare_real   ("eps",         0.02, R::greater_than(0),   "1", "phase-field interface width");
   s.declare_real   ("m",           1e-3, R::greater_than(0),   "1", "Cahn-Hilliard mobility");
   s.declare_real   ("sigma",       1.0,  R::at_least(0),       "1", "line tension; the Ginzburg-Landau energy uses s~ = 3/(2 sqrt 2) sigma (the paper's '3/2 sqrt 2' is a typo)");
-  s.declare_real   ("Re",          3.0,  R::greater_than(0),   "1", "Reynolds number (viscous term (2/Re) div_C sigma(u))");
-  s.declare_real   ("gamma",       0.0,  R::at_least(0),       "1", "friction coefficient (force -gamma u)");
+  s.declare_real   ("Re",          3.0,  R::greater_than(0),   "1", "Reynolds number (viscous term (2/Re) div_C sigma(u)); unused by model = overdamped");
+  s.declare_real   ("gamma",       0.0,  R::at_least(0),       "1", "friction coefficient (force -gamma u); 0 with model = overdamped, whose friction is 1");
   s.declare_real   ("k1",          0.02, R::at_least(0),       "1", "bending stiffness of the phase phi = +1");
   s.declare_real   ("k2",          0.02, R::at_least(0),       "1", "bending stiffness of the phase phi = -1");
   s.declare_real   ("H0_1",        0.0,  R::any(),             "1", "spontaneous curvature of the phase phi = +1 (H = tr B: -2 on the unit sphere)");
@@ -115,9 +115,23 @@ ConfigSchema make_simulation_schema() {
   });
   s.add_check("volume_constraint needs a moving surface", [](const Config& c) {
     const std::string& model = c.get_string("model");
-    VESICLE_CHECK(!c.get_bool("volume_constraint") || model == "full" || model == "one_component",
-                  "volume_constraint needs a moving surface (model full or one_component): "
+    VESICLE_CHECK(!c.get_bool("volume_constraint") || model == "full" ||
+                      model == "one_component" || model == "overdamped",
+                  "volume_constraint needs a moving surface (model full, one_component or "
+                  "overdamped): "
                       << c.describe("volume_constraint") << ", " << c.describe("model"));
+  });
+  s.add_check("no gamma or initial_rotation in the overdamped limit", [](const Config& c) {
+    if (c.get_string("model") != "overdamped") return;
+    // The limit's friction is 1 by its rescaling of time, and u is a rate, not a state. (Re
+    // cannot be checked by value: a resolved config.toml repeats its default; it is unused.)
+    for (const char* key : {"gamma", "initial_rotation"}) {
+      VESICLE_CHECK(c.get_real(key) == 0,
+                    key << " has no meaning in the overdamped limit (no inertia, no viscosity, "
+                           "friction 1, u not a state; give the rescaled sigma~, k~, m~ as "
+                           "sigma, k1, k2, m): "
+                        << c.describe(key) << ", " << c.describe("model"));
+    }
   });
   s.add_check("adapt_max_level > level", [](const Config& c) {
     VESICLE_CHECK(!c.get_bool("adapt") || c.get_int("adapt_max_level") > c.get_int("level"),

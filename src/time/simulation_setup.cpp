@@ -41,6 +41,7 @@ ReducedModel reduced_model(const std::string& name) {
   if (name == "one_component") return ReducedModel::one_component;
   if (name == "stationary_two_phase") return ReducedModel::stationary_two_phase;
   if (name == "stationary_one_phase") return ReducedModel::stationary_one_phase;
+  if (name == "overdamped") return ReducedModel::overdamped;
   return ReducedModel::full;
 }
 

@@ -75,7 +75,7 @@ StepDiagnostics StepDiagnostics::from_values(std::span<const double> values) {
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
                    const SurfaceFields& fields, const ModelParameters& parameters,
                    StepDiagnostics& d) {
-  d.E_K = kinetic_energy(geometry, fields.u);
+  d.E_K = kinetic_energy(geometry, fields.u, parameters);
   const Momenta m = momenta(geometry, fields.u);
   d.momentum = m.linear.norm();
   d.angular_momentum = m.angular.norm();
@@ -153,8 +153,8 @@ void measure_dissipation(const SurfaceGeometry& geometry, const SurfaceFields& f
   }
   const Real grad_mu =
       parameters.has_phase_field() ? l2_norm_gradient(geometry, fields.mu) : 0.0;
-  d.dissipation = 2.0 / parameters.Re * sigma2 + parameters.gamma * u2 +
-                  parameters.m * grad_mu * grad_mu;
+  const Real viscous = parameters.has_inertia() ? 2.0 / parameters.Re * sigma2 : 0.0;
+  d.dissipation = viscous + parameters.friction() * u2 + parameters.m * grad_mu * grad_mu;
   d.div_u_l2 = std::sqrt(div2);
   d.u_normal_l2 = std::sqrt(normal2);
 }

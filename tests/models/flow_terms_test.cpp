@@ -117,7 +117,8 @@ TEST(FlowTerms, MomentumIsTheMaterialDerivativeWithFriction) {
   const Vec3 u_old(-0.1, 0.4, 0.25);
   for (Index t : kElements) {
     const auto [L, r] = integrate(t, [&](ElementMatrix& L, ElementVector& r, const BasisAtPoint& x) {
-      add_momentum(L, r, x, kU, tau, gamma, w, u_old);
+      add_material_derivative(L, r, x, kU, tau, w, u_old);
+      add_friction(L, x, kU, gamma);
     });
     ElementMatrix L_ref = ElementMatrix::Zero(kSize, kSize);
     ElementVector r_ref = ElementVector::Zero(kSize);

@@ -236,6 +236,19 @@ TEST(ReadConfig, RunsTheCrossKeyChecks) {
             "mesh_file = \"\" (default)");
   EXPECT_EQ(error_message([] { read_config(simulation_schema(), std::nullopt, {"t_end=600"}); }),
             "t_end must not exceed t_max: t_end = 600 (--set t_end=600), t_max = 500 (default)");
+  EXPECT_EQ(error_message([] {
+              read_config(simulation_schema(), std::nullopt, {"model=overdamped", "gamma=2"});
+            }),
+            "gamma has no meaning in the overdamped limit (no inertia, no viscosity, friction 1, "
+            "u not a state; give the rescaled sigma~, k~, m~ as sigma, k1, k2, m): gamma = 2 "
+            "(--set gamma=2), model = \"overdamped\" (--set model=overdamped)");
+  EXPECT_EQ(error_message([] {
+              read_config(simulation_schema(), std::nullopt,
+                          {"model=overdamped", "initial_rotation=0.5"});
+            }).rfind("initial_rotation has no meaning in the overdamped limit", 0),
+            0u);
+  // Re is unused there, and a resolved config.toml repeats its default: accepted.
+  EXPECT_NO_THROW(read_config(simulation_schema(), std::nullopt, {"model=overdamped", "Re=3"}));
   EXPECT_NO_THROW(read_config(simulation_schema(), std::nullopt, {"t_end=0"}));
   EXPECT_NO_THROW(read_config(simulation_schema(), std::nullopt, {"t_end=0.01"}));
 }

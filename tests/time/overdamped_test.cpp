@@ -1,0 +1,124 @@
+// The overdamped limit (paper Section 2.3 and appendix, docs/model.md "Overdamped limit"):
+// u = -grad_S p - p H nu + b_T + b_N with div_P u = 0 and the same Cahn-Hilliard step, solved
+// as the flow step without inertia and viscosity and with friction 1. Its energy law is
+// d/dt (E_GL + E_H) = -||u||^2 - m ||grad mu||^2: the discrete energy decreases, the residual
+// r^n is small, the area is kept by the local inextensibility, and the sphere with a constant
+// phase rests with the pressure p = s~ W(phi)/eps balancing the GL normal force.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "models/energies.hpp"
+#include "models/material_functions.hpp"
+#include "run_fixtures.hpp"
+
+namespace vesicle {
+namespace {
+
+using testing::coarse_settings;
+using testing::relative_energy_residual;
+using testing::run_steps;
+using testing::shifted_ellipsoid;
+
+SimulationSettings overdamped(SimulationSettings s) {
+  s.model.model = ReducedModel::overdamped;
+  return s;
+}
+
+struct OverdampedRun {
+  std::vector<StepDiagnostics> d;
+  Real relative_residual = 0;  // mean |r^n| / mean D^n over t in (kJudgeFrom, kEndTime]
+  Real energy_rise = 0;        // sum of the increases of E_total
+  Real area_change = 0;        // max |A^n / A^0 - 1|
+  Real volume_change = 0;      // max |V^n / V^0 - 1|
+  Real div_ratio = 0;          // max ||div_P u^n|| / ||u^n||
+};
+
+// The energy-law case of the full model (run_fixtures.hpp: shifted ellipsoid, phi0 at its
+// equilibrium steepness, eps 0.2, m 0.01, k 0.1) without hydrodynamics, to t = 0.2.
+OverdampedRun run_overdamped(int level, Real tau) {
+  OverdampedRun r;
+  Simulation simulation(shifted_ellipsoid(level), overdamped(coarse_settings(tau)));
+  r.d.push_back(simulation.initialize());
+  const StepDiagnostics d0 = r.d[0];
+  const int steps = static_cast<int>(std::lround(testing::kEndTime / tau));
+  for (int n = 1; n <= steps; ++n) {
+    const StepDiagnostics& d = r.d.emplace_back(simulation.step());
+    r.energy_rise += std::max(0.0, d.E_total - r.d[n - 1].E_total);
+    r.area_change = std::max(r.area_change, std::abs(d.area / d0.area - 1));
+    r.volume_change = std::max(r.volume_change, std::abs(d.volume / d0.volume - 1));
+    const Real u_l2 =
+        std::sqrt(2 * kinetic_energy(simulation.surface().geometry(), simulation.fields().u));
+    r.div_ratio = std::max(r.div_ratio, d.div_u_l2 / u_l2);
+  }
+  r.relative_residual = relative_energy_residual(r.d, testing::kJudgeFrom);
+  std::printf("overdamped, level %d, tau %.4f: E %.6f -> %.6f, mean|r|/mean D = %.4f, energy "
+              "rise %.2e, max |A/A0 - 1| %.2e, max |V/V0 - 1| %.2e, max ||div u|| / ||u|| "
+              "%.2e, E_K %.1e\n",
+              level, tau, d0.E_total, r.d.back().E_total, r.relative_residual, r.energy_rise,
+              r.area_change, r.volume_change, r.div_ratio, r.d.back().E_K);
+  return r;
+}
+
+// One run (level 2, tau = 0.01, 15 s) judged for the energy law and the area.
+TEST(Overdamped, EnergyDecreasesTheBalanceHoldsAndTheAreaIsKept) {
+  const OverdampedRun r = run_overdamped(2, 0.01);
+  // No kinetic energy in the limit.
+  EXPECT_EQ(r.d.back().E_K, 0.0);
+  // The energy never rises (the tolerance is round-off of the energy sums) ...
+  EXPECT_LE(r.energy_rise, 1e-12 * r.d[0].E_total);
+  // ... and falls by a visible amount (measured 8.133 -> 7.758).
+  EXPECT_LT(r.d.back().E_total, r.d[0].E_total - 0.1);
+  // The residual r^n = (E^n - E^{n-1})/tau + ||u^n||^2 + m ||grad mu^n||^2 is the O(tau + h)
+  // error of the scheme: measured 0.0439 here (the full model's is 0.1425,
+  // energy_law_test.cpp).
+  EXPECT_LT(r.relative_residual, 0.1);
+  // The surface moves: the enclosed volume changes (it is not constrained; measured 1.8e-2) ...
+  EXPECT_GT(r.volume_change, 1e-3);
+  // ... while the area is kept to the discretization error, div_P u = 0 against P1 (measured
+  // 4.2e-4).
+  EXPECT_LT(r.area_change, 0.1 * r.volume_change);
+}
+
+// The sphere with phi = 1/2 (W(1/2) = 9/64, not a minimum of W): the GL normal force
+// s~ W/eps H nu is balanced by the constant pressure p = s~ W/eps (MODEL.md 7) and the Helfrich
+// force vanishes up to its discretization error, so nothing moves; Cahn-Hilliard keeps phi
+// constant. Step 1 is left out: its H^1 differs from the pre-relaxation's H^0 (E_H falls by
+// 4e-4 in it and 4e-6 in step 2, on this level; the energy is judged from step 2 on), after which the velocity is the steady discretization error of
+// the forces: ||u|| 9.6e-4, 1.0e-3, 9.8e-5 on levels 1, 2, 3 (3e-5 times that with phi = 1,
+// where there is no GL force).
+TEST(Overdamped, TheSphereWithAConstantPhaseRests) {
+  SimulationSettings s = overdamped(coarse_settings(0.01));
+  s.initial_phase = InitialPhase::constant;
+  s.phi_constant = 0.5;
+  Simulation simulation(make_icosphere(2), s);
+  const std::vector<StepDiagnostics> d = run_steps(simulation, 5);
+  const ModelParameters& par = s.model;
+  const Real p_exact = par.s_tilde() * double_well(0.5) / par.eps;
+  const Real gl_force = 2 * p_exact * std::sqrt(4 * M_PI);  // ||s~ W/eps H|| on the unit sphere
+  const VecX& p = simulation.fields().p;
+  const Real p_error = (p.array() - p_exact).abs().maxCoeff();
+  const Real phi_error = (simulation.fields().phi.array() - 0.5).abs().maxCoeff();
+  Real max_u = 0, max_energy_change = 0;
+  for (std::size_t n = 2; n < d.size(); ++n) {
+    // D^n = ||u^n||^2: mu is constant.
+    max_u = std::max(max_u, std::sqrt(d[n].dissipation));
+    max_energy_change = std::max(max_energy_change, std::abs(d[n].E_total - d[2].E_total));
+  }
+  std::printf("overdamped sphere at rest, level 2, steps 2-5: max ||u|| %.2e (GL force %.3f), "
+              "max |p - s~ W/eps| %.2e of %.4f, max |phi - 1/2| %.1e, max |E^n - E^2| %.2e of "
+              "%.4f\n",
+              max_u, gl_force, p_error, p_exact, phi_error, max_energy_change, d[2].E_total);
+  EXPECT_LT(phi_error, 1e-12);
+  // Measured 1.6e-5 relative.
+  EXPECT_LT(p_error, 1e-4 * p_exact);
+  // Measured 2.1e-4 of the force the pressure balances.
+  EXPECT_LT(max_u, 1e-3 * gl_force);
+  // Measured 3.7e-9 relative (steps of tau D^n).
+  EXPECT_LT(max_energy_change, 2e-8 * d[2].E_total);
+}
+
+}  // namespace
+}  // namespace vesicle
