@@ -30,6 +30,12 @@ enum class ReducedModel {
   overdamped
 };
 
+/// What the overdamped limit keeps of the surface area (paper appendix).
+enum class AreaConstraint {
+  local,  ///< local inextensibility div_P u = 0, with the surface pressure p (the paper's model)
+  global  ///< the total area only, by one multiplier p (Wang-Du, Elliott-Stinner): u_T = mu grad phi
+};
+
 struct ModelParameters {
   Real eps = 0.02;    ///< interface width
   Real m = 1e-3;      ///< mobility
@@ -50,6 +56,7 @@ struct ModelParameters {
   ShapeOperatorMethod shape_operator = ShapeOperatorMethod::projected_normal;
   MeshRedistribution redistribution = MeshRedistribution::balance;
   ReducedModel model = ReducedModel::full;
+  AreaConstraint area_constraint = AreaConstraint::local;  ///< overdamped limit only
 
   /// Rescaled line tension s~ = 3 / (2 sqrt 2) sigma: the 1D tanh profile of W carries
   /// energy 2 sqrt 2 / 3 per unit length (MODEL.md 2; the paper's "3/2 sqrt 2" is a typo).

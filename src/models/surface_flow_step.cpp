@@ -16,57 +16,74 @@ namespace vesicle {
 
 namespace {
 
-// Field indices of the two layouts.
-constexpr Index kU = 0, kP = 1, kH = 2, kY = 3;  // moving: u, p, H, Y
-constexpr Index kPhi = 4, kMu = 5;               // overdamped: u, p, H, Y, phi, mu
-constexpr Index kLambda = 2;                     // stationary: u, p, lambda
-
-std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout, bool moving,
-                                          bool with_phase) {
-  std::vector<BlockCoupling> c = all_components(layout, kU, kU);
+std::vector<BlockCoupling> flow_couplings(const BlockLayout& layout,
+                                          const SurfaceFlowStep::Fields& f) {
+  std::vector<BlockCoupling> c = all_components(layout, f.u, f.u);
   auto append = [&c](const std::vector<BlockCoupling>& more) {
     c.insert(c.end(), more.begin(), more.end());
   };
-  append(all_components(layout, kU, kP));
-  append(all_components(layout, kP, kU));
-  if (moving) {
-    append(all_components(layout, kU, kH));
-    append(all_components(layout, kH, kU));
-    append(all_components(layout, kH, kY));
-    append(all_components(layout, kY, kH));
-    append(diagonal_components(layout, kY, kY));
-    if (with_phase) {
-      for (Index r : {kPhi, kMu}) {
-        for (Index c : {kPhi, kMu}) append(all_components(layout, r, c));
-      }
-      append(all_components(layout, kPhi, kU));
-      append(all_components(layout, kPhi, kY));
-      append(all_components(layout, kU, kMu));
+  if (f.p >= 0) {
+    append(all_components(layout, f.u, f.p));
+    append(all_components(layout, f.p, f.u));
+  }
+  if (f.H >= 0) {
+    append(all_components(layout, f.u, f.H));
+    append(all_components(layout, f.H, f.u));
+    append(all_components(layout, f.H, f.Y));
+    append(all_components(layout, f.Y, f.H));
+    append(diagonal_components(layout, f.Y, f.Y));
+  }
+  if (f.phi >= 0) {
+    for (Index r : {f.phi, f.mu}) {
+      for (Index s : {f.phi, f.mu}) append(all_components(layout, r, s));
     }
-  } else {
-    append(all_components(layout, kU, kLambda));
-    append(all_components(layout, kLambda, kU));
+    append(all_components(layout, f.phi, f.u));
+    append(all_components(layout, f.phi, f.Y));
+    append(all_components(layout, f.u, f.mu));
+  }
+  if (f.lambda >= 0) {
+    append(all_components(layout, f.u, f.lambda));
+    append(all_components(layout, f.lambda, f.u));
   }
   return c;
 }
 
-BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1, bool moving,
-                        bool with_phase) {
-  if (with_phase) {
-    return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"H", &p2, 1}, {"Y", &p2, 3},
-                        {"phi", &p2, 1}, {"mu", &p2, 1}});
+BlockLayout make_layout(const ScalarSpace& p2, const ScalarSpace& p1,
+                        const ModelParameters& parameters) {
+  if (!parameters.surface_moves()) {
+    return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"lambda", &p2, 1}});
   }
-  if (moving) return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"H", &p2, 1}, {"Y", &p2, 3}});
-  return BlockLayout({{"u", &p2, 3}, {"p", &p1, 1}, {"lambda", &p2, 1}});
+  std::vector<FieldBlock> fields{{"u", &p2, 3}};
+  // With the global area constraint the pressure is one multiplier, a border of the system.
+  if (!SurfaceFlowStep::global_area_multiplier(parameters)) fields.push_back({"p", &p1, 1});
+  fields.push_back({"H", &p2, 1});
+  fields.push_back({"Y", &p2, 3});
+  if (SurfaceFlowStep::solves_phase_field(parameters)) {
+    fields.push_back({"phi", &p2, 1});
+    fields.push_back({"mu", &p2, 1});
+  }
+  return BlockLayout(std::move(fields));
+}
+
+SurfaceFlowStep::Fields field_indices(const BlockLayout& layout) {
+  SurfaceFlowStep::Fields f;
+  for (Index i = 0; i < layout.n_fields(); ++i) {
+    const std::string& name = layout.field(i).name;
+    Index& index = name == "u" ? f.u : name == "p" ? f.p : name == "H" ? f.H : name == "Y" ? f.Y
+                 : name == "phi" ? f.phi : name == "mu" ? f.mu : f.lambda;
+    index = i;
+  }
+  return f;
 }
 
 }  // namespace
 
-SurfaceFlowStep::System::System(const TriangleMesh& mesh, bool moving, bool with_phase)
+SurfaceFlowStep::System::System(const TriangleMesh& mesh, const ModelParameters& parameters)
     : p2(mesh, LagrangeOrder::P2),
       p1(mesh, LagrangeOrder::P1),
-      layout(make_layout(p2, p1, moving, with_phase)),
-      matrix(layout, flow_couplings(layout, moving, with_phase)) {}
+      layout(make_layout(p2, p1, parameters)),
+      fields(field_indices(layout)),
+      matrix(layout, flow_couplings(layout, fields)) {}
 
 SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
                                  const ModelParameters& parameters,
@@ -75,7 +92,7 @@ SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
       parameters_(parameters),
       moving_(parameters.surface_moves()),
       with_phase_(solves_phase_field(parameters)),
-      system_(std::make_unique<System>(surface.mesh(), moving_, with_phase_)),
+      system_(std::make_unique<System>(surface.mesh(), parameters)),
       topology_revision_(surface.topology_revision()),
       solver_(std::move(solver)) {
   VESICLE_CHECK(solver_ != nullptr, "surface flow step needs a linear solver");
@@ -83,7 +100,7 @@ SurfaceFlowStep::SurfaceFlowStep(const DiscreteSurface& surface,
 
 void SurfaceFlowStep::follow_topology() {
   if (surface_->topology_revision() == topology_revision_) return;
-  system_ = std::make_unique<System>(surface_->mesh(), moving_, with_phase_);
+  system_ = std::make_unique<System>(surface_->mesh(), parameters_);
   topology_revision_ = surface_->topology_revision();
   pattern_analyzed_ = false;
   last_solution_.resize(0);
@@ -93,7 +110,13 @@ void SurfaceFlowStep::follow_topology() {
 Index SurfaceFlowStep::system_size(const TriangleMesh& mesh, const ModelParameters& parameters) {
   const Index n2 = mesh.n_p2_nodes(), n1 = mesh.n_vertices();
   if (!parameters.surface_moves()) return 4 * n2 + n1 + 1;
-  return (solves_phase_field(parameters) ? 9 : 7) * n2 + n1 + eliminable_constraints(parameters);
+  return (solves_phase_field(parameters) ? 9 : 7) * n2 +
+         (global_area_multiplier(parameters) ? 0 : n1) + eliminable_constraints(parameters);
+}
+
+bool SurfaceFlowStep::global_area_multiplier(const ModelParameters& parameters) {
+  return parameters.model == ReducedModel::overdamped &&
+         parameters.area_constraint == AreaConstraint::global;
 }
 
 bool SurfaceFlowStep::solves_phase_field(const ModelParameters& parameters) {
@@ -102,7 +125,8 @@ bool SurfaceFlowStep::solves_phase_field(const ModelParameters& parameters) {
 
 int SurfaceFlowStep::eliminable_constraints(const ModelParameters& parameters) {
   if (!parameters.surface_moves()) return 0;
-  return (parameters.conserve_momentum ? 6 : 0) + (parameters.volume_constraint ? 1 : 0);
+  return (parameters.conserve_momentum ? 6 : 0) + (global_area_multiplier(parameters) ? 1 : 0) +
+         (parameters.volume_constraint ? 1 : 0);
 }
 
 void SurfaceFlowStep::assemble(const FlowStepInput& in) {
@@ -116,22 +140,23 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
   const Index n2 = p2.n_dofs();
   const bool phase = par.has_phase_field();
   const bool gl = par.gl_normal_force && phase;
-  // First rows of the fields in the element matrix (H or, on a stationary surface, lambda).
-  const int u = layout.element_offset(kU), p = layout.element_offset(kP);
-  const int H = moving_ ? layout.element_offset(kH) : -1;
-  const int Y = moving_ ? layout.element_offset(kY) : -1;
-  const int lambda = moving_ ? -1 : layout.element_offset(kLambda);
-  const int phi = with_phase_ ? layout.element_offset(kPhi) : -1;
-  const int mu = with_phase_ ? layout.element_offset(kMu) : -1;
+  // First rows of the fields in the element matrix; -1 for a field the layout does not have.
+  const Fields& F = system_->fields;
+  const auto rows = [&layout](Index f) { return f >= 0 ? layout.element_offset(f) : -1; };
+  const int u = rows(F.u), p = rows(F.p), H = rows(F.H), Y = rows(F.Y);
+  const int lambda = rows(F.lambda), phi = rows(F.phi), mu = rows(F.mu);
   const bool bending_potential = with_phase_ && in.H_old != nullptr;
+  const bool area_multiplier = global_area_multiplier(par);
   matrix.set_zero();
   rhs_ = VecX::Zero(layout.size());
   p1_mass_ = VecX::Zero(p1.n_dofs());
+  area_variation_ = VecX::Zero(area_multiplier ? layout.field_size(F.u) : 0);
 
   for_each_element(surface_->coloring(), [&](Index t) {
     ElementMatrix L = ElementMatrix::Zero(layout.element_size(), layout.element_size());
     ElementVector r = ElementVector::Zero(layout.element_size());
     Eigen::Vector3d p1_local = Eigen::Vector3d::Zero();
+    Eigen::Matrix<double, 6, 3> area_local = Eigen::Matrix<double, 6, 3>::Zero();
     const auto dofs = p2.element_dofs(t);
     const Vec6 phi_e = element_values(*in.phi, dofs);
     const Vec6 mu_e = element_values(*in.mu, dofs);
@@ -153,7 +178,12 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
         add_viscous(L, x, u, par.Re);
       }
       if (par.friction() != 0) add_friction(L, x, u, par.friction());
-      add_pressure(L, x, u, p);
+      if (area_multiplier) {
+        // int div_P(phi_a e_i) = int d_i phi_a: the multiplier's column (solve()).
+        area_local += x.JxW * x.G.transpose();
+      } else {
+        add_pressure(L, x, u, p);
+      }
       if (with_phase_) {
         // Cahn-Hilliard (MODEL.md 3.2) about phi^{n-1}, transported by u^n - Y^n/tau, and b_T
         // with mu^n: the phase field's coupling to the flow is implicit on both sides.
@@ -186,6 +216,11 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
       const auto& tri = p1.mesh().triangle(t);
       for (int c = 0; c < 3; ++c) p1_mass_[tri[c]] += p1_local[c];
     }
+    if (area_multiplier) {
+      for (int i = 0; i < 3; ++i) {
+        for (int a = 0; a < 6; ++a) area_variation_[i * n2 + dofs[a]] += area_local(a, i);
+      }
+    }
   });
   if (moving_ && par.redistribution == MeshRedistribution::incremental) {
     // Keep the tangential defect of (H^{n-1}, X^{n-1}): Y = 0 then solves a step at rest, and
@@ -193,7 +228,8 @@ void SurfaceFlowStep::assemble(const FlowStepInput& in) {
     VESICLE_CHECK(in.H_old != nullptr, "surface flow step: incremental redistribution needs H^{n-1}");
     const Points defect =
         tangential_part(bgn_defect(geometry, *in.H_old), nodal_normals(geometry));
-    rhs_.segment(layout.offset(kY), layout.field_size(kY)) += to_blocked(defect);
+    rhs_.segment(layout.offset(system_->fields.Y), layout.field_size(system_->fields.Y)) +=
+        to_blocked(defect);
   }
 }
 
@@ -211,7 +247,9 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
 
   start = Clock::now();
   const BlockLayout& layout = system_->layout;
+  const Fields& F = system_->fields;
   const SparseMatrix& A = system_->matrix.matrix();
+  const bool area_multiplier = global_area_multiplier(parameters_);
   const bool constrained = !moving_ || eliminable_constraints(parameters_) > 0;
   Eigen::MatrixXd C;  // the constraints C^T x = g on the rows of one field
   VecX g;
@@ -223,6 +261,14 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
       g.resize(6);
       g << input.momenta.linear, input.momenta.angular;
     }
+    // Global area: int div_P u^n = 0 on S^{n-1}, the row of the constant pressure test function
+    // q = 1; the multiplier is that constant pressure, the force p (1, div_P v).
+    if (area_multiplier) {
+      C.conservativeResize(layout.field_size(F.u), C.cols() + 1);
+      C.col(C.cols() - 1) = area_variation_;
+      g.conservativeResize(g.size() + 1);
+      g[g.size() - 1] = 0;
+    }
     // Volume: int u^n . nu = (V^0 - V^{n-1}) / tau on the u rows, so that the multiplier is a
     // normal force lambda nu in the momentum equation. The kinematic rows (Y.nu, s) =
     // tau (u.nu, s) summed over the P2 basis (which sums to 1) give int Y^n . nu = tau int u^n . nu
@@ -230,7 +276,7 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
     // O(|Y|^2) remainder of the linearization, which enforce_volume removes.
     if (parameters_.volume_constraint) {
       const SurfaceGeometry& geometry = surface_->geometry();
-      C.conservativeResize(layout.field_size(kU), C.cols() + 1);
+      C.conservativeResize(layout.field_size(F.u), C.cols() + 1);
       C.col(C.cols() - 1) = volume_variation(geometry);
       g.conservativeResize(g.size() + 1);
       g[g.size() - 1] = (input.volume - geometry.volume()) / input.tau;
@@ -243,7 +289,7 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   SparseMatrix bordered;
   VecX b;
   if (constrained) {
-    bordered = bordered_matrix(A, layout.offset(moving_ ? kU : kP), C);
+    bordered = bordered_matrix(A, layout.offset(moving_ ? F.u : F.p), C);
     b.resize(A.rows() + g.size());
     b << rhs_, g;
   }
@@ -269,7 +315,7 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   if (moving_ && parameters_.volume_constraint) {
     // The border's force -C lambda_V is lambda nu with lambda = -lambda_V.
     result.osmotic_pressure = -x[x.size() - 1];
-    const VecX u = x.segment(layout.offset(kU), layout.field_size(kU));
+    const VecX u = x.segment(layout.offset(F.u), layout.field_size(F.u));
     result.osmotic_power = result.osmotic_pressure * C.col(C.cols() - 1).dot(u);
   }
   last_solution_ = x;
@@ -278,17 +324,21 @@ FlowStepResult SurfaceFlowStep::solve(const FlowStepInput& input) {
   result.relative_residual = stats.relative_residual;
   VESICLE_CHECK(x.allFinite(), "surface flow step: the solution contains NaN or Inf");
 
-  result.u = x.segment(layout.offset(kU), layout.field_size(kU));
-  result.p = x.segment(layout.offset(kP), layout.field_size(kP));
-  if (moving_) {
-    result.H = x.segment(layout.offset(kH), layout.field_size(kH));
-    result.Y = x.segment(layout.offset(kY), layout.field_size(kY));
-    if (with_phase_) {
-      result.phi = x.segment(layout.offset(kPhi), layout.field_size(kPhi));
-      result.mu = x.segment(layout.offset(kMu), layout.field_size(kMu));
-    }
+  const auto field = [&](Index f) {
+    return f >= 0 ? VecX(x.segment(layout.offset(f), layout.field_size(f))) : VecX();
+  };
+  result.u = field(F.u);
+  result.H = field(F.H);
+  result.Y = field(F.Y);
+  result.phi = field(F.phi);
+  result.mu = field(F.mu);
+  result.lambda = field(F.lambda);
+  if (area_multiplier) {
+    // The border's force -C lambda_A is p (1, div_P v) with p = -lambda_A: a constant P1 field.
+    const Index row = A.rows() + (parameters_.conserve_momentum ? 6 : 0);
+    result.p = VecX::Constant(system_->p1.n_dofs(), -x[row]);
   } else {
-    result.lambda = x.segment(layout.offset(kLambda), layout.field_size(kLambda));
+    result.p = field(F.p);
   }
   return result;
 }
@@ -308,6 +358,7 @@ int SurfaceFlowStep::enforce_volume(Index volume_row, const VecX& volume_variati
   // The last step's response is the initial guess of an iterative solver.
   VecX& d = last_volume_response_;
   const SolveStats stats = solver_->solve(unit, d);
+  const Index kY = system_->fields.Y;
   const VecX Y = x.segment(layout.offset(kY), layout.field_size(kY));
   const VecX Y_d = d.segment(layout.offset(kY), layout.field_size(kY));
   const SurfaceGeometry& geometry = surface_->geometry();

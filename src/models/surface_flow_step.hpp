@@ -52,7 +52,8 @@ struct FlowStepInput {
 
 /// Result of one flow step.
 struct FlowStepResult {
-  VecX u, p, H, Y;  ///< H and Y are empty on a stationary surface
+  VecX u, p, H, Y;  ///< H and Y are empty on a stationary surface; p is P1 (a constant with
+                    ///< the global area multiplier)
   VecX phi, mu;     ///< phi^n, mu^n if the step solves_phase_field, else empty
   VecX lambda;      ///< normal-velocity multiplier (stationary surface only)
   /// conserve_momentum: |lambda| of the multipliers of the momentum and of the angular momentum
@@ -101,6 +102,16 @@ class SurfaceFlowStep {
   /// a separate Cahn-Hilliard step is unstable (the tangential velocity grew by a factor 1.5
   /// per step on the shifted ellipsoid of tests/time/overdamped_test.cpp at tau = 0.01).
   static bool solves_phase_field(const ModelParameters& parameters);
+  /// Whether the pressure is one global multiplier, the overdamped limit with
+  /// AreaConstraint::global: a border column (int div_P v) of the system, after the momentum
+  /// constraints and before the volume constraint, instead of the P1 field p; the result's p is
+  /// that constant on P1.
+  static bool global_area_multiplier(const ModelParameters& parameters);
+
+  /// Indices of the fields in the layout of the system; -1 for a field it does not have.
+  struct Fields {
+    Index u = -1, p = -1, H = -1, Y = -1, phi = -1, mu = -1, lambda = -1;
+  };
   /// The system matrix and right-hand side of the last solve() (for benchmarks and tests).
   const SparseMatrix& matrix() const { return system_->matrix.matrix(); }
   const VecX& rhs() const { return rhs_; }
@@ -108,9 +119,12 @@ class SurfaceFlowStep {
  private:
   // What the connectivity determines; the layout and the matrix point into it.
   struct System {
-    System(const TriangleMesh& mesh, bool moving, bool with_phase);
+    System(const TriangleMesh& mesh, const ModelParameters& parameters);
     ScalarSpace p2, p1;
-    BlockLayout layout;  // u, p, H, Y (moving; then phi, mu with_phase) or u, p, lambda
+    // u, p, H, Y (moving; then phi, mu if solves_phase_field; no p with the global area
+    // multiplier) or u, p, lambda (stationary)
+    BlockLayout layout;
+    Fields fields;
     SystemMatrix matrix;
   };
   void follow_topology();
@@ -129,6 +143,7 @@ class SurfaceFlowStep {
   bool pattern_analyzed_ = false;    // by solver_, for system_'s pattern
   VecX rhs_;
   VecX p1_mass_;  // (1, q) for the zero-mean pressure constraint (stationary only)
+  VecX area_variation_;  // int div_P v on the u rows (global_area_multiplier only)
   std::unique_ptr<LinearSolver> solver_;
   // Of the system solved (augmented on a stationary surface) on this topology; empty at first.
   VecX last_solution_;

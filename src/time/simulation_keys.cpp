@@ -33,6 +33,8 @@ ConfigSchema make_simulation_schema() {
   s.begin_group("model");
   s.declare_choice ("model",       "full", {"full", "one_component", "stationary_two_phase", "stationary_one_phase", "overdamped"},
                     "full two-phase model, or a reduced one (MODEL.md 6): constant phi; fixed surface with u.nu = 0 with or without phase field; or the overdamped limit without hydrodynamics (paper appendix, docs/model.md): u = -grad_S p - p H nu + b_T + b_N with div_P u = 0, no inertia, no viscosity, friction 1, and sigma, k1, k2, m the rescaled sigma~, k~, m~");
+  s.declare_choice ("area_constraint", "local", {"local", "global"},
+                    "model = overdamped: local inextensibility div_P u = 0 with a surface pressure p (the paper's model), or only the total area, by one constant multiplier p (u_T = mu grad phi, u_N = -p H + b_N; Wang-Du, Elliott-Stinner; docs/model.md)");
   s.declare_real   ("eps",         0.02, R::greater_than(0),   "1", "phase-field interface width");
   s.declare_real   ("m",           1e-3, R::greater_than(0),   "1", "Cahn-Hilliard mobility");
   s.declare_real   ("sigma",       1.0,  R::at_least(0),       "1", "line tension; the Ginzburg-Landau energy uses s~ = 3/(2 sqrt 2) sigma (the paper's '3/2 sqrt 2' is a typo)");
@@ -132,6 +134,13 @@ ConfigSchema make_simulation_schema() {
                            "sigma, k1, k2, m): "
                         << c.describe(key) << ", " << c.describe("model"));
     }
+  });
+  s.add_check("area_constraint = global needs the overdamped limit", [](const Config& c) {
+    VESICLE_CHECK(c.get_string("area_constraint") == "local" ||
+                      c.get_string("model") == "overdamped",
+                  "area_constraint = \"global\" is a variant of the overdamped limit only (the "
+                  "other models keep the area by their surface pressure): "
+                      << c.describe("area_constraint") << ", " << c.describe("model"));
   });
   s.add_check("adapt_max_level > level", [](const Config& c) {
     VESICLE_CHECK(!c.get_bool("adapt") || c.get_int("adapt_max_level") > c.get_int("level"),

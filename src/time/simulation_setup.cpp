@@ -74,6 +74,8 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
                          ? MeshRedistribution::incremental
                          : MeshRedistribution::balance;
   m.model = reduced_model(c.get_string("model"));
+  m.area_constraint = c.get_string("area_constraint") == "global" ? AreaConstraint::global
+                                                                  : AreaConstraint::local;
 
   SimulationSettings& s = setup.settings;
   s.initial_phase = initial_phase(c.get_string("initial_phase"));

@@ -1,9 +1,11 @@
-// The overdamped limit (paper Section 2.3 and appendix, docs/model.md "Overdamped limit"):
-// u = -grad_S p - p H nu + b_T + b_N with div_P u = 0 and the same Cahn-Hilliard step, solved
-// as the flow step without inertia and viscosity and with friction 1. Its energy law is
+// The overdamped limit (paper Section 2.3 and appendix, docs/model.md "The overdamped limit"):
+// u = -grad_S p - p H nu + b_T + b_N with div_P u = 0 and the Cahn-Hilliard equations, solved
+// as the flow step without inertia and viscosity, with friction 1 and Cahn-Hilliard in the
+// same system. Its energy law is
 // d/dt (E_GL + E_H) = -||u||^2 - m ||grad mu||^2: the discrete energy decreases, the residual
 // r^n is small, the area is kept by the local inextensibility, and the sphere with a constant
-// phase rests with the pressure p = s~ W(phi)/eps balancing the GL normal force.
+// phase rests with the pressure p = s~ W(phi)/eps balancing the GL normal force. The variant
+// with a global area constraint keeps the same energy law and the total area.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,8 +24,10 @@ using testing::relative_energy_residual;
 using testing::run_steps;
 using testing::shifted_ellipsoid;
 
-SimulationSettings overdamped(SimulationSettings s) {
+SimulationSettings overdamped(SimulationSettings s,
+                              AreaConstraint area_constraint = AreaConstraint::local) {
   s.model.model = ReducedModel::overdamped;
+  s.model.area_constraint = area_constraint;
   return s;
 }
 
@@ -34,13 +38,18 @@ struct OverdampedRun {
   Real area_change = 0;        // max |A^n / A^0 - 1|
   Real volume_change = 0;      // max |V^n / V^0 - 1|
   Real div_ratio = 0;          // max ||div_P u^n|| / ||u^n||
+  Real pressure_range = 0;     // max p - min p at the end
+  Real p_end = 0;              // p^n at the end (its mean)
+  Real uH = 0, abs_uH = 0;     // int u.nu H and int |u.nu H| at the end, on S^n
+  Real H2 = 0;                 // int H^2 at the end
 };
 
 // The energy-law case of the full model (run_fixtures.hpp: shifted ellipsoid, phi0 at its
 // equilibrium steepness, eps 0.2, m 0.01, k 0.1) without hydrodynamics, to t = 0.2.
-OverdampedRun run_overdamped(int level, Real tau) {
+OverdampedRun run_overdamped(int level, Real tau, AreaConstraint area_constraint) {
   OverdampedRun r;
-  Simulation simulation(shifted_ellipsoid(level), overdamped(coarse_settings(tau)));
+  Simulation simulation(shifted_ellipsoid(level),
+                        overdamped(coarse_settings(tau), area_constraint));
   r.d.push_back(simulation.initialize());
   const StepDiagnostics d0 = r.d[0];
   const int steps = static_cast<int>(std::lround(testing::kEndTime / tau));
@@ -54,17 +63,40 @@ OverdampedRun run_overdamped(int level, Real tau) {
     r.div_ratio = std::max(r.div_ratio, d.div_u_l2 / u_l2);
   }
   r.relative_residual = relative_energy_residual(r.d, testing::kJudgeFrom);
-  std::printf("overdamped, level %d, tau %.4f: E %.6f -> %.6f, mean|r|/mean D = %.4f, energy "
+  const VecX& p = simulation.fields().p;
+  r.pressure_range = p.maxCoeff() - p.minCoeff();
+  r.p_end = p.mean();
+  const SurfaceGeometry& geometry = simulation.surface().geometry();
+  const SurfaceFields& f = simulation.fields();
+  const Index n2 = geometry.mesh().n_p2_nodes();
+  for (Index t = 0; t < geometry.n_elements(); ++t) {
+    const auto dofs = geometry.mesh().p2_nodes(t);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const QuadraturePointGeometry& g = geometry.at(t, q);
+      const auto& N = geometry.tables().p2_values[q];
+      Real H = 0;
+      Vec3 u = Vec3::Zero();
+      for (int a = 0; a < 6; ++a) {
+        H += N[a] * f.H[dofs[a]];
+        u += N[a] * node_vector(f.u, n2, dofs[a]);
+      }
+      r.uH += g.JxW * u.dot(g.nu) * H;
+      r.abs_uH += g.JxW * std::abs(u.dot(g.nu) * H);
+      r.H2 += g.JxW * H * H;
+    }
+  }
+  std::printf("overdamped (%s area), level %d, tau %.4f: E %.6f -> %.6f, mean|r|/mean D = %.4f, energy "
               "rise %.2e, max |A/A0 - 1| %.2e, max |V/V0 - 1| %.2e, max ||div u|| / ||u|| "
-              "%.2e, E_K %.1e\n",
-              level, tau, d0.E_total, r.d.back().E_total, r.relative_residual, r.energy_rise,
-              r.area_change, r.volume_change, r.div_ratio, r.d.back().E_K);
+              "%.2e, E_K %.1e, p in [%.4f, %.4f]\n",
+              area_constraint == AreaConstraint::local ? "local" : "global", level, tau, d0.E_total, r.d.back().E_total, r.relative_residual, r.energy_rise,
+              r.area_change, r.volume_change, r.div_ratio, r.d.back().E_K, p.minCoeff(),
+              p.maxCoeff());
   return r;
 }
 
 // One run (level 2, tau = 0.01, 15 s) judged for the energy law and the area.
 TEST(Overdamped, EnergyDecreasesTheBalanceHoldsAndTheAreaIsKept) {
-  const OverdampedRun r = run_overdamped(2, 0.01);
+  const OverdampedRun r = run_overdamped(2, 0.01, AreaConstraint::local);
   // No kinetic energy in the limit.
   EXPECT_EQ(r.d.back().E_K, 0.0);
   // The energy never rises (the tolerance is round-off of the energy sums) ...
@@ -80,6 +112,33 @@ TEST(Overdamped, EnergyDecreasesTheBalanceHoldsAndTheAreaIsKept) {
   // ... while the area is kept to the discretization error, div_P u = 0 against P1 (measured
   // 4.2e-4).
   EXPECT_LT(r.area_change, 0.1 * r.volume_change);
+}
+
+// The variant with only a global area constraint (paper appendix): one constant multiplier p
+// with int div_P u^n = 0, so u_T = mu grad phi and u_N = -p H + b_N; the energy law is the same,
+// since the constant pressure does no work on a u with int div_P u = 0.
+TEST(Overdamped, GlobalAreaConstraintKeepsTheAreaAndTheEnergyLaw) {
+  const OverdampedRun r = run_overdamped(2, 0.01, AreaConstraint::global);
+  EXPECT_LE(r.energy_rise, 1e-12 * r.d[0].E_total);
+  EXPECT_LT(r.d.back().E_total, r.d[0].E_total - 0.1);
+  // Measured 0.0603 (0.0439 with local inextensibility).
+  EXPECT_LT(r.relative_residual, 0.1);
+  // Measured 6.5e-4, the volume changing by 2.8e-2.
+  EXPECT_GT(r.volume_change, 1e-3);
+  EXPECT_LT(r.area_change, 0.1 * r.volume_change);
+  // The pressure is one number.
+  EXPECT_EQ(r.pressure_range, 0.0);
+  // It is the continuous multiplier int b_N H / int H^2 (MODEL.md 7), not the appendix's
+  // int b_N H / int H: with b_N = u_N + p H, int b_N H / int H^2 = p + int u_N H / int H^2, and
+  // the constraint int div_P u = -int u_N H = 0 makes the second term vanish up to the
+  // discretization (measured -1.2e-2 of int |u_N H|, on S^n with the lifted u^n, and the two
+  // values of p 0.9 % apart); int H in the denominator would be p int H^2 / int H, about -2 p
+  // here.
+  const Real p_formula = r.p_end + r.uH / r.H2;
+  std::printf("global area: p %.5f, int b_N H / int H^2 %.5f, int u_N H / int |u_N H| %.2e\n",
+              r.p_end, p_formula, r.uH / r.abs_uH);
+  EXPECT_LT(std::abs(r.uH), 3e-2 * r.abs_uH);
+  EXPECT_NEAR(p_formula, r.p_end, 3e-2 * std::abs(r.p_end));
 }
 
 // The sphere with phi = 1/2 (W(1/2) = 9/64, not a minimum of W): the GL normal force

@@ -247,6 +247,14 @@ TEST(ReadConfig, RunsTheCrossKeyChecks) {
                           {"model=overdamped", "initial_rotation=0.5"});
             }).rfind("initial_rotation has no meaning in the overdamped limit", 0),
             0u);
+  EXPECT_EQ(error_message([] {
+              read_config(simulation_schema(), std::nullopt, {"area_constraint=global"});
+            }),
+            "area_constraint = \"global\" is a variant of the overdamped limit only (the other "
+            "models keep the area by their surface pressure): area_constraint = \"global\" "
+            "(--set area_constraint=global), model = \"full\" (default)");
+  EXPECT_NO_THROW(read_config(simulation_schema(), std::nullopt,
+                              {"model=overdamped", "area_constraint=global"}));
   // Re is unused there, and a resolved config.toml repeats its default: accepted.
   EXPECT_NO_THROW(read_config(simulation_schema(), std::nullopt, {"model=overdamped", "Re=3"}));
   EXPECT_NO_THROW(read_config(simulation_schema(), std::nullopt, {"t_end=0"}));
