@@ -3,8 +3,9 @@
 // functions v = phi_a e_i are formed as 3-vectors and their gradients as 3 x 3 tensors
 // grad_C v = e_i grad_S phi_a^T (MODEL.md 1), and the integrand is evaluated from the
 // definitions, not from the kernels' scalar blocks. Plus properties: the viscous null space of
-// rigid motions, the surface gradient of v.nu by finite differences of the P2 map, and the
-// mesh equations' identity (grad_C X, grad_C Z) = -r.
+// rigid motions, the surface gradient of v.nu by finite differences of the P2 map, the mesh
+// equations' identity (grad_C X, grad_C Z) = -r, and the cancelling powers of the overdamped
+// limit's phase-field couplings.
 #include "models/flow_terms.hpp"
 
 #include <gtest/gtest.h>
@@ -231,6 +232,49 @@ TEST(FlowTerms, PhaseFieldForceIsMuGradPhi) {
       }
     }
     EXPECT_LT(relative_difference(r, r_ref), 1e-13) << "element " << t;
+  }
+}
+
+// The overdamped limit's coupled step: b_T with mu the unknown, and the transport of phi by
+// u - Y/tau in the Cahn-Hilliard rows (the H slot of this numbering stands in for the rows and
+// columns of phi and of mu). Tested with psi = mu and v = u, the two powers cancel.
+TEST(FlowTerms, PhaseFieldCouplingsAreTransportAndForceWhosePowersCancel) {
+  const SurfaceGeometry& geometry = ellipsoid().geometry;
+  const Real tau = 0.03;
+  for (Index t : kElements) {
+    const ElementMatrix force =
+        integrate(t, [&](ElementMatrix& L, ElementVector&, const BasisAtPoint& x) {
+          add_phase_field_force_coupling(L, x, kU, kH, some_phase(x).grad_phi);
+        }).first;
+    const ElementMatrix transport =
+        integrate(t, [&](ElementMatrix& L, ElementVector&, const BasisAtPoint& x) {
+          add_transport_coupling(L, x, kH, kU, kY, tau, some_phase(x).grad_phi);
+        }).first;
+    ElementMatrix force_ref = ElementMatrix::Zero(kSize, kSize);
+    ElementMatrix transport_ref = ElementMatrix::Zero(kSize, kSize);
+    for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
+      const BasisAtPoint x(geometry.at(t, q), geometry.tables(), q);
+      const Vec3 grad_phi = some_phase(x).grad_phi;
+      for (int i = 0; i < 3; ++i) {
+        for (int a = 0; a < 6; ++a) {
+          const Vec3 v = vector_basis(x, i, a).value;
+          for (int c = 0; c < 6; ++c) {
+            // -(mu grad phi, v) for mu = phi_c; (w . grad phi, psi) for psi = phi_c, w = v
+            force_ref(kU + 6 * i + a, kH + c) -= x.JxW * x.N[c] * grad_phi.dot(v);
+            transport_ref(kH + c, kU + 6 * i + a) += tau * x.JxW * v.dot(grad_phi) * x.N[c];
+            transport_ref(kH + c, kY + 6 * i + a) -= x.JxW * v.dot(grad_phi) * x.N[c];
+          }
+        }
+      }
+    }
+    EXPECT_LT(relative_difference(force, force_ref), 1e-13) << "element " << t;
+    EXPECT_LT(relative_difference(transport, transport_ref), 1e-13) << "element " << t;
+    const VecX u = VecX::LinSpaced(18, -0.4, 0.9);
+    const VecX mu = VecX::LinSpaced(6, 0.3, -0.7);
+    const Real transport_power = mu.dot(transport.block(kH, kU, 6, 18) * u) / tau;
+    const Real force_power = u.dot(force.block(kU, kH, 18, 6) * mu);
+    EXPECT_GT(std::abs(force_power), 1e-6) << "element " << t;
+    EXPECT_NEAR(transport_power + force_power, 0.0, 1e-14) << "element " << t;
   }
 }
 
