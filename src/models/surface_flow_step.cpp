@@ -69,9 +69,13 @@ SurfaceFlowStep::Fields field_indices(const BlockLayout& layout) {
   SurfaceFlowStep::Fields f;
   for (Index i = 0; i < layout.n_fields(); ++i) {
     const std::string& name = layout.field(i).name;
-    Index& index = name == "u" ? f.u : name == "p" ? f.p : name == "H" ? f.H : name == "Y" ? f.Y
-                 : name == "phi" ? f.phi : name == "mu" ? f.mu : f.lambda;
-    index = i;
+    if (name == "u") f.u = i;
+    if (name == "p") f.p = i;
+    if (name == "H") f.H = i;
+    if (name == "Y") f.Y = i;
+    if (name == "phi") f.phi = i;
+    if (name == "mu") f.mu = i;
+    if (name == "lambda") f.lambda = i;
   }
   return f;
 }

@@ -99,7 +99,7 @@ class SurfaceFlowStep {
   static int eliminable_constraints(const ModelParameters& parameters);
   /// Whether the step solves the Cahn-Hilliard equations too, in one system with the flow: in
   /// the overdamped limit, where u responds at once to mu grad phi and the lagged transport of
-  /// a separate Cahn-Hilliard step is unstable (the tangential velocity grew by a factor 1.5
+  /// a separate Cahn-Hilliard step is unstable (the tangential velocity grew by a factor 1.3
   /// per step on the shifted ellipsoid of tests/time/overdamped_test.cpp at tau = 0.01).
   static bool solves_phase_field(const ModelParameters& parameters);
   /// Whether the pressure is one global multiplier, the overdamped limit with

@@ -28,6 +28,7 @@ SimulationSettings overdamped(SimulationSettings s,
                               AreaConstraint area_constraint = AreaConstraint::local) {
   s.model.model = ReducedModel::overdamped;
   s.model.area_constraint = area_constraint;
+  s.linear_solver = "mumps";  // half the time of UMFPACK on this larger system
   return s;
 }
 
@@ -94,7 +95,7 @@ OverdampedRun run_overdamped(int level, Real tau, AreaConstraint area_constraint
   return r;
 }
 
-// One run (level 2, tau = 0.01, 15 s) judged for the energy law and the area.
+// One run (level 2, tau = 0.01, 9 s) judged for the energy law and the area.
 TEST(Overdamped, EnergyDecreasesTheBalanceHoldsAndTheAreaIsKept) {
   const OverdampedRun r = run_overdamped(2, 0.01, AreaConstraint::local);
   // No kinetic energy in the limit.
