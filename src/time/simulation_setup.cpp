@@ -57,6 +57,7 @@ ReducedModel reduced_model(const std::string& name) {
   if (name == "one_component") return ReducedModel::one_component;
   if (name == "stationary_two_phase") return ReducedModel::stationary_two_phase;
   if (name == "stationary_one_phase") return ReducedModel::stationary_one_phase;
+  if (name == "overdamped") return ReducedModel::overdamped;
   return ReducedModel::full;
 }
 
@@ -90,6 +91,8 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
                          ? MeshRedistribution::incremental
                          : MeshRedistribution::balance;
   m.model = reduced_model(c.get_string("model"));
+  m.area_constraint = c.get_string("area_constraint") == "global" ? AreaConstraint::global
+                                                                  : AreaConstraint::local;
 
   SimulationSettings& s = setup.settings;
   s.initial_phase = initial_phase(c.get_string("initial_phase"));
