@@ -89,6 +89,7 @@ std::optional<StopReason> RunLoop::stop_before_step() const {
 std::optional<StopReason> RunLoop::step() {
   try {
     if (const auto report = simulation_.adapt_if_due(); report && report->changed()) {
+      controller_.mesh_modified();
       notify(hooks_, fmt::format("after step {}: mesh adapted, {} -> {} triangles",
                                  simulation_.step_count(), report->triangles_before,
                                  report->triangles_after));

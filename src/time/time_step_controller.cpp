@@ -43,7 +43,7 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
     state_.tau = s.tau;
   } else if (state_.previous_tau == 0 || state_.previous_dphi.size() != dphi.size() ||
              state_.previous_du.size() != du.size()) {
-    state_.tau = tau;  // nothing to extrapolate from yet, or from another mesh (adaptation)
+    state_.tau = tau;  // nothing to extrapolate from yet, or not since a mesh modification
   } else {
     const Real r = tau / state_.previous_tau;
     const Real defect = std::max(extrapolation_defect(dphi, state_.previous_dphi, r),
@@ -56,11 +56,21 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
   state_.after_rejection = !verdict.accepted;
   if (verdict.accepted) {
     state_.previous_tau = tau;
-    state_.previous_dphi = dphi;
-    state_.previous_du = du;
     state_.previous_error = verdict.error;
+    if (state_.unreliable_increments > 0) {
+      --state_.unreliable_increments;
+    } else {
+      state_.previous_dphi = dphi;
+      state_.previous_du = du;
+    }
   }
   return verdict;
+}
+
+void TimeStepController::mesh_modified() {
+  state_.previous_dphi.resize(0);
+  state_.previous_du.resize(0);
+  state_.unreliable_increments = 1;
 }
 
 Real TimeStepController::step_factor(Real error, bool accepted) const {

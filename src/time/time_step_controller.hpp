@@ -38,6 +38,9 @@ struct TimeStepControllerState {
   VecX previous_dphi;        ///< phi^{n-1} - phi^{n-2} of the last accepted step
   VecX previous_du;          ///< u^{n-1} - u^{n-2} of the last accepted step
   Real previous_error = 0;   ///< the estimate e of the last accepted step (0: none)
+  /// Accepted steps still to come whose increments are not extrapolated from: the first step
+  /// after a mesh modification changes u and phi by the modification's jolt as well as by tau.
+  int unreliable_increments = 0;
   /// The last judged step was rejected. Always false after an accepted step, hence not in
   /// checkpoints (which are written after accepted steps).
   bool after_rejection = false;
@@ -70,6 +73,11 @@ class TimeStepController {
   /// After a failed step of length `tau`: the tau to retry with, or 0 if retrying would go
   /// below tau_min.
   Real retry_tau(Real tau) const;
+  /// The mesh was modified before the next step: neither that step nor the one after it is
+  /// judged by extrapolation, since the first one's increments carry the modification (measured:
+  /// without this, the second step after each adaptation was rejected with estimates up to 38
+  /// times the tolerance, and tau fell from 3e-3 to 2e-5 in a phi0 run at eps 0.05).
+  void mesh_modified();
 
   const TimeStepSettings& settings() const { return settings_; }
   const TimeStepControllerState& state() const { return state_; }

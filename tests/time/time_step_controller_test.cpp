@@ -52,6 +52,39 @@ TEST(TimeStepController, EstimateIsTheBackwardEulerLocalError) {
   EXPECT_NEAR(w.error, (2.0 / 3.0) * a * (4 * tau * tau + 2 * tau * tau), 1e-14);
 }
 
+// A mesh modification before step 3 jolts phi by delta in that step: its increment is the
+// modification's as well as the flow's. Judged by extrapolation it is rejected with the estimate
+// a tau^2 + delta / 2 (and on a mesh with new nodes, where step 3 has nothing to extrapolate
+// from, step 4 would be); after mesh_modified() steps 3 and 4 are taken as they come and step 5
+// is judged from step 4's clean increment, with the backward Euler estimate again.
+TEST(TimeStepController, TheStepsAfterAMeshModificationAreNotJudgedByTheJolt) {
+  const Real a = 3.0, tau = 0.01, delta = 0.5;
+  const auto jolted = [&](Real t) {
+    SurfaceFields f = at(a, t);
+    f.phi.array() += delta;
+    return f;
+  };
+  for (const bool told : {false, true}) {
+    TimeStepController c(adaptive(tau, 1e-3));
+    c.judge(at(a, 0), at(a, tau), tau);
+    c.judge(at(a, tau), at(a, 2 * tau), tau);
+    if (told) c.mesh_modified();
+    const auto third = c.judge(at(a, 2 * tau), jolted(3 * tau), tau);
+    const auto fourth = c.judge(jolted(3 * tau), jolted(4 * tau), tau);
+    if (!told) {
+      EXPECT_FALSE(third.accepted);
+      EXPECT_NEAR(third.error, a * tau * tau + 0.5 * delta, 1e-12);
+      continue;
+    }
+    EXPECT_TRUE(third.accepted);
+    EXPECT_EQ(third.error, 0.0);
+    EXPECT_TRUE(fourth.accepted);
+    EXPECT_EQ(fourth.error, 0.0);
+    const auto fifth = c.judge(jolted(4 * tau), jolted(5 * tau), tau);
+    EXPECT_NEAR(fifth.error, a * tau * tau, 1e-14);
+  }
+}
+
 TEST(TimeStepController, StepSettlesWhereTheEstimateMeetsTheTolerance) {
   const Real a = 2.0, tolerance = 1e-4;
   TimeStepSettings s = adaptive(1e-4, tolerance);
