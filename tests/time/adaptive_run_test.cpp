@@ -21,17 +21,24 @@ SimulationSettings rotating() {
   return testing::rotating_with_adaptation(testing::coarse_settings(0.02), 0.05, 2, 4, 1, 0.05);
 }
 
-// The largest |K - 1| of the P2 map over the finest (band) elements of the initial mesh.
-Real band_curvature_error(const Simulation& simulation) {
-  const SurfaceGeometry& g = simulation.surface().geometry();
-  const std::vector<int> generation = simulation.adaptation()->generations();
-  const int finest = *std::max_element(generation.begin(), generation.end());
+// The largest |K - 1| of the P2 map over the elements t with in(t).
+template <typename Predicate>
+Real sphere_curvature_error(const SurfaceGeometry& g, Predicate in) {
   Real e = 0;
   for (Index t = 0; t < g.n_elements(); ++t) {
-    if (generation[static_cast<std::size_t>(t)] != finest) continue;
+    if (!in(t)) continue;
     for (Index q = 0; q < g.n_quadrature_points(); ++q) e = std::max(e, std::abs(g.at(t, q).K - 1));
   }
   return e;
+}
+
+// ... over the finest (band) elements of an adapted mesh.
+Real band_curvature_error(const Simulation& simulation) {
+  const std::vector<int> generation = simulation.adaptation()->generations();
+  const int finest = *std::max_element(generation.begin(), generation.end());
+  return sphere_curvature_error(simulation.surface().geometry(), [&](Index t) {
+    return generation[static_cast<std::size_t>(t)] == finest;
+  });
 }
 
 // A level-1 sphere whose band is refined four times at t = 0 (to level 3 in the band): on the
@@ -41,21 +48,17 @@ Real band_curvature_error(const Simulation& simulation) {
 // sphere (0.050 before the relaxation), 0.021 on the uniform level-3 icosphere, whose regular
 // elements the bisected band's are not.
 TEST(AdaptiveRun, TheInitialBandIsPlacedOnTheExactSurface) {
-  SimulationSettings s = testing::rotating_with_adaptation(testing::coarse_settings(0.01), 0.05, 0, 10, 1, 0.2);
+  SimulationSettings s =
+      testing::rotating_with_adaptation(testing::coarse_settings(0.01), 0.05, 0, 10, 1, 0.2);
   s.adaptation->marking.max_generation = 4;
   Simulation on_p2(make_icosphere(1), s);
   on_p2.initialize();
   s.adaptation->initial_surface = sphere_retraction(1);
   Simulation on_sphere(make_icosphere(1), s);
   on_sphere.initialize();
-  const Real uniform = [] {
-    const DiscreteSurface level3(make_icosphere(3), triangle_quadrature(8), ShapeOperatorMethod::p2_map);
-    Real e = 0;
-    for (Index t = 0; t < level3.geometry().n_elements(); ++t)
-      for (Index q = 0; q < level3.geometry().n_quadrature_points(); ++q)
-        e = std::max(e, std::abs(level3.geometry().at(t, q).K - 1));
-    return e;
-  }();
+  const DiscreteSurface level3(make_icosphere(3), triangle_quadrature(8),
+                               ShapeOperatorMethod::p2_map);
+  const Real uniform = sphere_curvature_error(level3.geometry(), [](Index) { return true; });
   const Real p2 = band_curvature_error(on_p2), exact = band_curvature_error(on_sphere);
   std::printf("max |K - 1| in the band: on the P2 surface %.3g, on the sphere %.3g, uniform %.3g\n",
               p2, exact, uniform);
@@ -63,9 +66,8 @@ TEST(AdaptiveRun, TheInitialBandIsPlacedOnTheExactSurface) {
   EXPECT_LT(exact, 5 * uniform);
 }
 
-// Measured (12 steps): the mesh changes before steps 4, 7 and 10 (336 -> 356 triangles); |r^n|
-// of those steps 0.48, 0.53, 0.58 against 0.44 to 0.62 in the steps between; |jump| up to 1e-4
-// of E; phi's integral within 3e-12 of its initial value.
+// Measured (12 steps): the mesh changes twice (752 -> 732 triangles); max |r^n| 5.12 over the
+// steps right after a modification against 6.03 over the others; |jump| up to 6.8e-5 of E.
 TEST(AdaptiveRun, FollowsARotatingInterfaceWithoutAJolt) {
   Simulation simulation(make_icosphere(2), rotating());
   const std::vector<StepDiagnostics> d = [&] {
