@@ -63,15 +63,18 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
                 "adaptation marking: " << generation.size() << " generations for "
                                        << mesh.n_triangles() << " triangles");
   const SurfaceGeometry& geometry = surface.geometry();
-  const ShapeOperatorField& B = surface.shape_operator();
   const std::vector<bool> band = interface_band(mesh, phi, par.delta, par.buffer_layers);
   const std::vector<Real> h = element_sizes(mesh, geometry.nodes());
 
   AdaptationMarks marks;
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
+    // The P2 map's B, not the model terms' B_h: a bisection keeps the P2 surface and its B, so
+    // refining lowers h_T |B|_T and the rule settles, while the projected normal's B_h resolves
+    // the kinks of the normal at element edges, grows on finer elements and refined necks again
+    // at every adaptation (docs/model.md "Mesh modification and adaptation").
     Real curvature = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
-      curvature = std::max(curvature, B.at(t, q).norm());
+      curvature = std::max(curvature, geometry.at(t, q).B.norm());
     }
     const bool coarse =
         (band[t] && h[t] > par.interface_h) || h[t] * curvature > par.curvature_bound;

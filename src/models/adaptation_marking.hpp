@@ -17,8 +17,8 @@ struct MarkingParameters {
   int buffer_layers = 1;
   /// Band elements with h_T above this are refined.
   Real interface_h = 0;
-  /// Elements with h_T |B_h|_T above this are refined (|B_h|_T: the largest Frobenius norm of
-  /// B_h at the quadrature points of T; 2^{1/2} / R on a sphere of radius R).
+  /// Elements with h_T |B|_T above this are refined (|B|_T: the largest Frobenius norm of the P2
+  /// map's shape operator at the quadrature points of T; 2^{1/2} / R on a sphere of radius R).
   Real curvature_bound = 0;
   /// No element of this generation (number of bisections from the base mesh; two per uniform
   /// level) or below is coarsened; pass it to NewestVertexBisection::coarsen as min_generation,
@@ -36,7 +36,7 @@ struct MarkingParameters {
 /// swapping renumber the mesh, so a driver applies one set and marks the new mesh again.
 struct AdaptationMarks {
   /// Triangles below max_generation in the band (with buffer) coarser than interface_h, or with
-  /// h_T |B_h|_T above curvature_bound; increasing.
+  /// h_T |B|_T above curvature_bound; increasing.
   std::vector<Index> refine;
   /// Triangles outside the band with buffer, above base_generation, whose parents would not be
   /// refined for curvature (one level: coarsen's cascade may go further, and the next marking

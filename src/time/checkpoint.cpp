@@ -72,9 +72,8 @@ Checkpoint read_checkpoint(const fs::path& path) {
   if (file.has("controller_previous_error")) {
     c.controller.previous_error = file.real("controller_previous_error");
   }
-  if (file.has("controller_unreliable_increments")) {
-    c.controller.unreliable_increments =
-        static_cast<int>(file.integer("controller_unreliable_increments"));
+  if (file.has("controller_settling_steps")) {
+    c.controller.settling_steps = static_cast<int>(file.integer("controller_settling_steps"));
   }
   if (file.has("wall_s")) c.wall_s = file.real("wall_s");
   if (file.has("equilibrium_since")) c.equilibrium_since = file.real("equilibrium_since");
@@ -160,7 +159,7 @@ fs::path CheckpointWriter::write(const Simulation& simulation,
   file.set_reals("controller_previous_dphi", c.previous_dphi);
   file.set_reals("controller_previous_du", c.previous_du);
   file.set_reals("controller_previous_error", Eigen::MatrixXd::Constant(1, 1, c.previous_error));
-  file.set_integers("controller_unreliable_increments", {c.unreliable_increments});
+  file.set_integers("controller_settling_steps", {c.settling_steps});
   file.set_reals("wall_s", Eigen::MatrixXd::Constant(1, 1, wall_s()));
   if (equilibrium_since) {
     file.set_reals("equilibrium_since", Eigen::MatrixXd::Constant(1, 1, *equilibrium_since));

@@ -20,6 +20,7 @@ TimeStepController::TimeStepController(TimeStepSettings settings) : settings_(se
     VESICLE_CHECK(s.max_growth >= 1 && s.max_shrink > 0 && s.max_shrink <= 1,
                   "need max_growth >= 1 and 0 < max_shrink <= 1, got " << s.max_growth << ", "
                                                                          << s.max_shrink);
+    VESICLE_CHECK(s.settling_steps >= 0, "settling_steps must be >= 0, got " << s.settling_steps);
   }
   state_.tau = s.tau;
 }
@@ -49,20 +50,22 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
     const Real defect = std::max(extrapolation_defect(dphi, state_.previous_dphi, r),
                                  extrapolation_defect(du, state_.previous_du, r));
     verdict.error = tau / (tau + state_.previous_tau) * defect;
-    verdict.accepted = verdict.error <= s.tolerance || tau <= s.tau_min * (1 + 1e-12);
-    state_.tau =
-        std::clamp(tau * step_factor(verdict.error, verdict.accepted), s.tau_min, s.tau_max);
+    if (state_.settling_steps > 0 && verdict.error > s.tolerance) {
+      state_.tau = tau;
+    } else {
+      state_.settling_steps = 0;
+      verdict.accepted = verdict.error <= s.tolerance || tau <= s.tau_min * (1 + 1e-12);
+      state_.tau =
+          std::clamp(tau * step_factor(verdict.error, verdict.accepted), s.tau_min, s.tau_max);
+    }
   }
   state_.after_rejection = !verdict.accepted;
   if (verdict.accepted) {
     state_.previous_tau = tau;
     state_.previous_error = verdict.error;
-    if (state_.unreliable_increments > 0) {
-      --state_.unreliable_increments;
-    } else {
-      state_.previous_dphi = dphi;
-      state_.previous_du = du;
-    }
+    state_.previous_dphi = dphi;
+    state_.previous_du = du;
+    if (state_.settling_steps > 0) --state_.settling_steps;
   }
   return verdict;
 }
@@ -70,7 +73,7 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
 void TimeStepController::mesh_modified() {
   state_.previous_dphi.resize(0);
   state_.previous_du.resize(0);
-  state_.unreliable_increments = 1;
+  state_.settling_steps = settings_.settling_steps;
 }
 
 Real TimeStepController::step_factor(Real error, bool accepted) const {

@@ -27,6 +27,9 @@ struct TimeStepSettings {
   Real max_growth = 2;      ///< adaptive: tau grows by at most this factor per step
   Real max_shrink = 0.2;    ///< adaptive: tau shrinks by at most this factor per step
   Real safety = 0.9;        ///< adaptive: the proposal aims at safety * tolerance
+  /// adaptive: after a mesh modification, at most this many steps are taken at the tau before
+  /// it, unrejected, while the estimate is above the tolerance (mesh_modified())
+  int settling_steps = 10;
   int max_retries = 3;      ///< a step that fails (solver, NaN, mesh) is retried this often ...
   Real retry_factor = 0.5;  ///< ... each time with tau times this factor
 };
@@ -38,9 +41,9 @@ struct TimeStepControllerState {
   VecX previous_dphi;        ///< phi^{n-1} - phi^{n-2} of the last accepted step
   VecX previous_du;          ///< u^{n-1} - u^{n-2} of the last accepted step
   Real previous_error = 0;   ///< the estimate e of the last accepted step (0: none)
-  /// Accepted steps still to come whose increments are not extrapolated from: the first step
-  /// after a mesh modification changes u and phi by the modification's jolt as well as by tau.
-  int unreliable_increments = 0;
+  /// Accepted steps still to come in which the solution settles on a modified mesh: taken at
+  /// the tau before the modification and not rejected while the estimate exceeds the tolerance.
+  int settling_steps = 0;
   /// The last judged step was rejected. Always false after an accepted step, hence not in
   /// checkpoints (which are written after accepted steps).
   bool after_rejection = false;
@@ -73,10 +76,13 @@ class TimeStepController {
   /// After a failed step of length `tau`: the tau to retry with, or 0 if retrying would go
   /// below tau_min.
   Real retry_tau(Real tau) const;
-  /// The mesh was modified before the next step: neither that step nor the one after it is
-  /// judged by extrapolation, since the first one's increments carry the modification (measured:
-  /// without this, the second step after each adaptation was rejected with estimates up to 38
-  /// times the tolerance, and tau fell from 3e-3 to 2e-5 in a phi0 run at eps 0.05).
+  /// The mesh was modified before the next step. The discrete solution then relaxes onto the
+  /// new mesh's (phi and u move by the old mesh's discretization error) in a fast transient that
+  /// the estimate reads as a time error, although cutting tau does not reduce it (measured after
+  /// a band refinement: the same estimate at tau 1e-3 and 1e-4, 7 and 85 times the unrefined
+  /// run's, decaying over 5 to 10 steps; docs/model.md). So the next steps keep the tau from
+  /// before the modification and are accepted until the estimate is within the tolerance, for at
+  /// most settling_steps steps; then the controller judges as before.
   void mesh_modified();
 
   const TimeStepSettings& settings() const { return settings_; }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <memory>
 
 #include "common/error.hpp"
 #include "mesh/edge_swap.hpp"
@@ -239,6 +240,52 @@ TEST(AdaptationMarking, RefineCyclesReachTheCurvatureBound) {
   const int finest = *std::max_element(g.begin(), g.end());
   EXPECT_LT(surface.mesh().n_triangles(), data.mesh.n_triangles() << finest)
       << "fewer than everything bisected to the finest generation";
+}
+
+// The curvature rule reads the P2 surface, whatever B_h the model terms use. A level-2
+// ellipsoid refined to generation 4 in an interface band (bisection keeps the P2 surface and
+// its kinks at the old edges), then marked with the curvature rule alone until nothing is
+// marked, once on a surface whose B_h is the projected normal and once on one whose B_h is the
+// P2 map's: the same triangles (2,298). The projected normal's h_T |B_h|_T of the settled mesh
+// is 0.478 against the bound 0.45: marking by it (as the rule once did) settles at 2,392.
+TEST(AdaptationMarking, TheCurvatureRuleReadsTheP2SurfaceWhateverTheShapeOperator) {
+  const SurfaceMeshData data = make_ellipsoid(2, 1.0, 0.5, 0.5);
+  auto settle = [&](ShapeOperatorMethod method) {
+    auto surface = std::make_unique<DiscreteSurface>(data, rule(), method);
+    SurfaceFields fields;
+    fields.phi = phi0(data.nodes, 10.0);
+    NewestVertexBisection bisection(data.mesh, data.nodes);
+    MarkingParameters band = band_only(0.1, 0);
+    band.max_generation = 4;
+    MarkingParameters curvature = band_only(0.1, 0);
+    curvature.interface_h = 1e9;
+    curvature.curvature_bound = 0.45;  // h_T |B|_T of the base mesh: up to 0.71
+    for (const MarkingParameters* par : {&band, &curvature}) {
+      for (int cycles = 0;; ++cycles) {
+        EXPECT_LT(cycles, 10) << "the marking settles";
+        if (cycles == 10) break;
+        const AdaptationMarks marks =
+            mark_adaptation(*surface, fields.phi, generations(bisection), *par);
+        if (marks.refine.empty()) break;
+        modify_surface(*surface, fields, bisection.refine(marks.refine));
+      }
+    }
+    const std::vector<Real> h = element_sizes(surface->mesh(), surface->geometry().nodes());
+    Real p2_map = 0, projected = 0;
+    for (Index t = 0; t < surface->mesh().n_triangles(); ++t) {
+      for (Index q = 0; q < surface->geometry().n_quadrature_points(); ++q) {
+        p2_map = std::max(p2_map, h[t] * surface->geometry().at(t, q).B.norm());
+        projected = std::max(projected, h[t] * surface->shape_operator().at(t, q).norm());
+      }
+    }
+    std::printf("B_h by %s: %d triangles; max h_T |B|_T %.3f (P2 map), %.3f (B_h), bound %.2f\n",
+                method == ShapeOperatorMethod::p2_map ? "p2_map" : "projected_normal",
+                surface->mesh().n_triangles(), p2_map, projected, curvature.curvature_bound);
+    EXPECT_LE(p2_map, curvature.curvature_bound);
+    return surface->mesh().triangles();
+  };
+  const auto projected = settle(ShapeOperatorMethod::projected_normal);
+  EXPECT_EQ(projected, settle(ShapeOperatorMethod::p2_map));
 }
 
 // Triangles with an angle below min_angle (degrees).

@@ -2,7 +2,9 @@
 // with redistribution = balance the steps after a refinement move the nodes tangentially by an
 // amount that does not scale with tau. The incremental redistribution keeps the refined mesh's
 // tangential defect, but not its normal one: the first step still jolts unless H^{n-1} is made
-// the curvature identity's H on the refined mesh. About 90 s: validation.
+// the curvature identity's H on the refined mesh. After that the solution still settles on the
+// refined mesh for several steps, which the adaptive step must not take for a time error. About
+// 5 min: validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,6 +26,7 @@
 #include "models/surface_flow_step.hpp"
 #include "models/surface_modification.hpp"
 #include "time/step_diagnostics.hpp"
+#include "time/time_step_controller.hpp"
 
 namespace vesicle {
 namespace {
@@ -34,27 +37,28 @@ struct StepMeasures {
   Real tangential, residual;
 };
 
-// The pre-relaxed level-2 sphere (20 relaxation solves) and its H^0, shared by every run.
+// The pre-relaxed sphere of a level (20 relaxation solves) and its H^0, shared by every run.
 struct RelaxedSphere {
   SurfaceMeshData data;
   VecX H;
 };
-const RelaxedSphere& relaxed_sphere() {
-  static const RelaxedSphere sphere = [] {
-    DiscreteSurface s(make_icosphere(2), triangle_quadrature(8),
+const RelaxedSphere& relaxed_sphere(int level) {
+  static std::map<int, RelaxedSphere> spheres;
+  if (!spheres.contains(level)) {
+    DiscreteSurface s(make_icosphere(level), triangle_quadrature(8),
                       ShapeOperatorMethod::projected_normal);
     VecX H = relax_mesh(s, 0, 20).H;
-    return RelaxedSphere{{s.mesh(), s.geometry().nodes()}, std::move(H)};
-  }();
-  return sphere;
+    spheres[level] = RelaxedSphere{{s.mesh(), s.geometry().nodes()}, std::move(H)};
+  }
+  return spheres[level];
 }
 
 // phi0 (eps 0.1) on the relaxed sphere, stepped by hand as time/Simulation does.
 struct CoupledRun {
-  explicit CoupledRun(MeshRedistribution redistribution)
+  explicit CoupledRun(MeshRedistribution redistribution, int level = 2)
       : par(parameters(redistribution)),
-        surface(relaxed_sphere().data, triangle_quadrature(8), par.shape_operator) {
-    fields.H = relaxed_sphere().H;
+        surface(relaxed_sphere(level).data, triangle_quadrature(8), par.shape_operator) {
+    fields.H = relaxed_sphere(level).H;
     const Index n = surface.mesh().n_p2_nodes();
     fields.phi = phi0(surface.geometry().nodes(), 1.0 / (std::sqrt(2.0) * par.eps));
     fields.mu = VecX::Zero(n);
@@ -72,32 +76,39 @@ struct CoupledRun {
     return par;
   }
   Real energy() const { return total_energy(surface.geometry(), fields, par); }
-  StepMeasures step(Real tau) {
-    const Real E_old = energy();
+  // The fields of one step of length tau from the current ones (not taken).
+  SurfaceFields solve(Real tau) {
     const VecX w = fields.u - fields.Y / tau;
     const CahnHilliardResult c = ch->solve(fields.phi, fields.H, w, tau);
     const FlowStepResult f = flow->solve({&c.phi, &c.mu, &fields.u, &w, tau, {}, &fields.H});
-    SurfaceFields next{c.phi, c.mu, f.u, f.p, f.H, f.Y};
+    return {c.phi, c.mu, f.u, f.p, f.H, f.Y};
+  }
+  void take(const SurfaceFields& next) {
+    surface.move_nodes(to_points(next.Y));
+    fields = next;
+  }
+  StepMeasures step(Real tau) {
+    const Real E_old = energy();
+    const SurfaceFields next = solve(tau);
     StepDiagnostics d;
     measure_dissipation(surface.geometry(), next, par, d);
     const Points n = nodal_normals(surface.geometry());
-    const Points Y = to_points(f.Y), u = to_points(f.u);
+    const Points Y = to_points(next.Y), u = to_points(next.u);
     Real tangential = 0;
     for (Index j = 0; j < Y.rows(); ++j) {
       const Vec3 normal = n.row(j).transpose();
       const Vec3 y = Y.row(j).transpose() - tau * normal.dot(u.row(j).transpose()) * normal;
       tangential = std::max(tangential, y.norm());
     }
-    surface.move_nodes(Y);
-    fields = next;
+    take(next);
     return {tangential, (energy() - E_old) / tau + d.dissipation};
   }
-  // The interface band refined (delta 0.1, one buffer layer) until its elements are below 2 eps.
-  // recompute_H: then H^{n-1} is the curvature identity's H on the refined mesh.
-  void refine_band(bool recompute_H) {
+  // The interface band refined (delta 0.1, one buffer layer) until its elements are below h
+  // (default 2 eps). recompute_H: then H^{n-1} is the curvature identity's H on the refined mesh.
+  void refine_band(bool recompute_H, Real h = 0) {
     NewestVertexBisection bisection(surface.mesh(), surface.geometry().nodes());
     MarkingParameters marking;
-    marking.interface_h = 2 * par.eps;
+    marking.interface_h = h > 0 ? h : 2 * par.eps;
     marking.curvature_bound = 1e9;
     for (;;) {
       std::vector<int> generation(surface.mesh().n_triangles());
@@ -188,6 +199,85 @@ TEST(ModificationJolt, IncrementalRedistributionJoltsOnceUnlessHIsRecomputed) {
   // r^n: the E_H jump divided by tau with H carried over, not with H recomputed.
   EXPECT_GT(std::abs(incremental[1][refined].residual),
             10 * std::abs(recomputed[1][refined].residual));
+}
+
+// The adaptive step through a refinement of a resolved interface: level 3 (h_T about 0.15,
+// 1.5 eps) with the band refined to h_T <= eps (1,280 -> about 3,700 triangles) after four steps.
+// (a) The estimate of the second step after it, 0.5 max(|dphi_n - dphi_{n-1}|, |du_n -
+// du_{n-1}|), is about the same at tau 1e-3 and 1e-4 (measured 5.1e-3 and 5.5e-3), where the
+// unrefined run's falls by 11 (7.2e-4, 6.5e-5): not a time error, so cutting tau cannot meet
+// the tolerance, it only slows the run. (b) From tau 1e-3 with tolerance 1e-3, to t = 0.02:
+// without settling the steps after the refinement are rejected (3 times, tau down to 2.0e-4);
+// with it (the default) none is, tau stays 1e-3 for 5 steps and then grows. (On level 2, with
+// the interface under-resolved before the refinement, the refined estimate falls by 2.8 from
+// tau 1e-3 to 1e-4 and outlasts the 10 settling steps: one rejection after them.) About 4 min.
+TEST(ModificationJolt, TheAdaptiveStepSettlesAtItsTauAfterARefinement) {
+  const int level = 3;
+  const Real h = 0.1;
+  std::map<Real, std::array<Real, 2>> estimate;  // tau -> {unrefined, refined}
+  for (const Real tau : {1e-3, 1e-4}) {
+    for (const bool refine : {false, true}) {
+      CoupledRun run(MeshRedistribution::incremental, level);
+      for (int n = 0; n < 4; ++n) run.step(tau);
+      if (refine) run.refine_band(true, h);
+      SurfaceFields before = run.fields;
+      std::array<VecX, 2> dphi, du;
+      for (int k = 0; k < 2; ++k) {
+        const SurfaceFields next = run.solve(tau);
+        dphi[k] = next.phi - run.fields.phi;
+        du[k] = next.u - run.fields.u;
+        run.take(next);
+      }
+      estimate[tau][refine] = 0.5 * std::max((dphi[1] - dphi[0]).lpNorm<Eigen::Infinity>(),
+                                             (du[1] - du[0]).lpNorm<Eigen::Infinity>());
+    }
+    std::printf("tau %.0e: estimate of the second step %.2e unrefined, %.2e refined\n", tau,
+                estimate[tau][0], estimate[tau][1]);
+  }
+  EXPECT_GT(estimate[1e-3][0], 5 * estimate[1e-4][0]) << "unrefined: a time error";
+  EXPECT_LT(estimate[1e-3][1], 2 * estimate[1e-4][1]) << "refined: not falling with tau";
+  EXPECT_GT(estimate[1e-3][1], 3 * estimate[1e-3][0]);
+
+  for (const int settling : {0, 10}) {
+    TimeStepSettings ts;
+    ts.adaptive = true;
+    ts.tau = 1e-3;
+    ts.tolerance = 1e-3;
+    ts.settling_steps = settling;
+    TimeStepController controller(ts);
+    CoupledRun run(MeshRedistribution::incremental, level);
+    Real t = 0, tau_at_refinement = 0, smallest_after = 1;
+    int steps = 0, rejected_after = 0;
+    while (t < 0.02) {
+      if (steps == 8 && tau_at_refinement == 0) {
+        run.refine_band(true, h);
+        controller.mesh_modified();
+        tau_at_refinement = controller.tau();
+      }
+      const Real tau = controller.tau();
+      const SurfaceFields next = run.solve(tau);
+      const bool accepted = controller.judge(run.fields, next, tau).accepted;
+      if (tau_at_refinement > 0) {
+        smallest_after = std::min(smallest_after, tau);
+        rejected_after += accepted ? 0 : 1;
+      }
+      if (!accepted) continue;
+      run.take(next);
+      t += tau;
+      ++steps;
+    }
+    std::printf("settling_steps %d: %d rejections after the refinement, tau %.2e there, "
+                "smallest after %.2e, %.2e at t = %.3f\n",
+                settling, rejected_after, tau_at_refinement, smallest_after, controller.tau(), t);
+    if (settling == 0) {
+      EXPECT_GT(rejected_after, 0);
+      EXPECT_LT(smallest_after, 0.5 * tau_at_refinement);
+    } else {
+      EXPECT_EQ(rejected_after, 0);
+      EXPECT_GE(smallest_after, tau_at_refinement);
+      EXPECT_GT(controller.tau(), tau_at_refinement);
+    }
+  }
 }
 
 }  // namespace

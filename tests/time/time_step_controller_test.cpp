@@ -52,37 +52,68 @@ TEST(TimeStepController, EstimateIsTheBackwardEulerLocalError) {
   EXPECT_NEAR(w.error, (2.0 / 3.0) * a * (4 * tau * tau + 2 * tau * tau), 1e-14);
 }
 
-// A mesh modification before step 3 jolts phi by delta in that step: its increment is the
-// modification's as well as the flow's. Judged by extrapolation it is rejected with the estimate
-// a tau^2 + delta / 2 (and on a mesh with new nodes, where step 3 has nothing to extrapolate
-// from, step 4 would be); after mesh_modified() steps 3 and 4 are taken as they come and step 5
-// is judged from step 4's clean increment, with the backward Euler estimate again.
-TEST(TimeStepController, TheStepsAfterAMeshModificationAreNotJudgedByTheJolt) {
-  const Real a = 3.0, tau = 0.01, delta = 0.5;
-  const auto jolted = [&](Real t) {
+// A mesh modification before step 3 starts a transient on top of phi = a t^2: phi is shifted
+// by delta q^k at step 3 + k (the solution settling on the new mesh, decaying by q per step,
+// whatever tau). Judged by extrapolation the steps are rejected with estimates of order
+// delta / 2, and cutting tau would not lower them. After mesh_modified() the steps keep tau and
+// are accepted while the estimate is above the tolerance; the first one within it ends the
+// settling, and from then on the controller judges (and grows tau) as before. A transient that
+// outlasts settling_steps is judged again after them.
+TEST(TimeStepController, TheStepsAfterAMeshModificationSettleAtTheirTau) {
+  const Real a = 0.3, tau = 0.01, delta = 0.05, q = 0.5, tolerance = 1e-3;
+  // The shift k steps after the modification (none before it), and phi at time t.
+  const auto shift = [&](int k) { return k < 0 ? 0.0 : delta * std::pow(q, k); };
+  const auto settling = [&](Real t, int k) {
     SurfaceFields f = at(a, t);
-    f.phi.array() += delta;
+    f.phi.array() += shift(k);
     return f;
   };
   for (const bool told : {false, true}) {
-    TimeStepController c(adaptive(tau, 1e-3));
+    TimeStepController c(adaptive(tau, tolerance));
     c.judge(at(a, 0), at(a, tau), tau);
     c.judge(at(a, tau), at(a, 2 * tau), tau);
+    const Real T = c.tau();  // grown: the estimate a tau^2 is far below the tolerance
     if (told) c.mesh_modified();
-    const auto third = c.judge(at(a, 2 * tau), jolted(3 * tau), tau);
-    const auto fourth = c.judge(jolted(3 * tau), jolted(4 * tau), tau);
+    const auto first = c.judge(at(a, 2 * tau), settling(2 * tau + T, 0), T);
     if (!told) {
-      EXPECT_FALSE(third.accepted);
-      EXPECT_NEAR(third.error, a * tau * tau + 0.5 * delta, 1e-12);
+      EXPECT_FALSE(first.accepted);
       continue;
     }
-    EXPECT_TRUE(third.accepted);
-    EXPECT_EQ(third.error, 0.0);
-    EXPECT_TRUE(fourth.accepted);
-    EXPECT_EQ(fourth.error, 0.0);
-    const auto fifth = c.judge(jolted(4 * tau), jolted(5 * tau), tau);
-    EXPECT_NEAR(fifth.error, a * tau * tau, 1e-14);
+    // The modified mesh has nothing to extrapolate from; then the transient is measured.
+    EXPECT_TRUE(first.accepted);
+    EXPECT_EQ(first.error, 0.0);
+    int k = 1;
+    Real error = 0;
+    for (; k <= 10; ++k) {
+      const Real t = 2 * tau + k * T;
+      const auto v = c.judge(settling(t, k - 1), settling(t + T, k), c.tau());
+      // |d_n - d_{n-1}| / 2 for equal steps T.
+      error = 0.5 * std::abs(2 * a * T * T + shift(k) - 2 * shift(k - 1) + shift(k - 2));
+      EXPECT_NEAR(v.error, error, 1e-12);
+      EXPECT_TRUE(v.accepted) << k;
+      if (v.error <= tolerance) break;
+      EXPECT_EQ(c.tau(), T) << "tau is kept while the solution settles";
+    }
+    EXPECT_EQ(k, 5);  // a T^2 + 6.25e-3 q^(k-2): 3.2e-3, 1.7e-3, 9.0e-4 for k = 3, 4, 5
+    EXPECT_NEAR(c.tau(), T * std::sqrt(0.81 * tolerance / error), 1e-15)
+        << "judged again: the elementary rule";
   }
+  // A transient longer than settling_steps: the step after them is judged and rejected.
+  TimeStepSettings s = adaptive(tau, tolerance);
+  s.settling_steps = 3;
+  TimeStepController c(s);
+  c.judge(at(a, 0), at(a, tau), tau);
+  c.judge(at(a, tau), at(a, 2 * tau), tau);
+  c.mesh_modified();
+  const auto jolt = [&](Real t, int k) {
+    SurfaceFields f = at(a, t);
+    f.phi.array() += 0.1 * k;  // a drift of 0.1 per step, no decay
+    return f;
+  };
+  c.judge(at(a, 2 * tau), jolt(3 * tau, 1), tau);
+  EXPECT_TRUE(c.judge(jolt(3 * tau, 1), jolt(4 * tau, 3), tau).accepted);
+  EXPECT_TRUE(c.judge(jolt(4 * tau, 3), jolt(5 * tau, 6), tau).accepted);
+  EXPECT_FALSE(c.judge(jolt(5 * tau, 6), jolt(6 * tau, 10), tau).accepted);
 }
 
 TEST(TimeStepController, StepSettlesWhereTheEstimateMeetsTheTolerance) {
