@@ -4,7 +4,7 @@
 // tangential defect, but not its normal one: the first step still jolts unless H^{n-1} is made
 // the curvature identity's H on the refined mesh. After that the solution still settles on the
 // refined mesh for several steps, which the adaptive step must not take for a time error. About
-// 5 min: validation.
+// 4 min: validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -206,11 +206,12 @@ TEST(ModificationJolt, IncrementalRedistributionJoltsOnceUnlessHIsRecomputed) {
 // (a) The estimate of the second step after it, 0.5 max(|dphi_n - dphi_{n-1}|, |du_n -
 // du_{n-1}|), is about the same at tau 1e-3 and 1e-4 (measured 5.1e-3 and 5.5e-3), where the
 // unrefined run's falls by 11 (7.2e-4, 6.5e-5): not a time error, so cutting tau cannot meet
-// the tolerance, it only slows the run. (b) From tau 1e-3 with tolerance 1e-3, to t = 0.02:
-// without settling the steps after the refinement are rejected (3 times, tau down to 2.0e-4);
-// with it (the default) none is, tau stays 1e-3 for 5 steps and then grows. (On level 2, with
-// the interface under-resolved before the refinement, the refined estimate falls by 2.8 from
-// tau 1e-3 to 1e-4 and outlasts the 10 settling steps: one rejection after them.) About 4 min.
+// the tolerance, it only slows the run. (b) From tau 1e-3 with tolerance 1e-3: without
+// settling the steps after the refinement are rejected (twice, tau cut to 3.05e-4; 3 times and
+// down to 2.0e-4 by t = 0.02); with it (the default) none is, tau stays 1e-3 for 5 steps and then
+// grows. Each run stops once it has shown its case. (On level
+// 2, with the interface under-resolved before the refinement, the refined estimate falls by 2.8
+// from tau 1e-3 to 1e-4 and outlasts the 10 settling steps: one rejection after them.)
 TEST(ModificationJolt, TheAdaptiveStepSettlesAtItsTauAfterARefinement) {
   const int level = 3;
   const Real h = 0.1;
@@ -248,7 +249,13 @@ TEST(ModificationJolt, TheAdaptiveStepSettlesAtItsTauAfterARefinement) {
     CoupledRun run(MeshRedistribution::incremental, level);
     Real t = 0, tau_at_refinement = 0, smallest_after = 1;
     int steps = 0, rejected_after = 0;
-    while (t < 0.02) {
+    // Until what is asserted below has happened (or t = 0.02).
+    const auto decided = [&] {
+      if (tau_at_refinement == 0) return false;
+      return settling == 0 ? rejected_after > 0 && smallest_after < 0.5 * tau_at_refinement
+                           : controller.tau() > tau_at_refinement;
+    };
+    while (t < 0.02 && !decided()) {
       if (steps == 8 && tau_at_refinement == 0) {
         run.refine_band(true, h);
         controller.mesh_modified();
