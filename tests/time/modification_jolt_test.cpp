@@ -207,10 +207,10 @@ TEST(ModificationJolt, IncrementalRedistributionJoltsOnceUnlessHIsRecomputed) {
 // du_{n-1}|), is about the same at tau 1e-3 and 1e-4 (measured 5.1e-3 and 5.5e-3), where the
 // unrefined run's falls by 11 (7.2e-4, 6.5e-5): not a time error, so cutting tau cannot meet
 // the tolerance, it only slows the run. (b) From tau 1e-3 with tolerance 1e-3: without
-// settling the steps after the refinement are rejected (twice, tau cut to 3.05e-4; 3 times and
-// down to 2.0e-4 by t = 0.02); with it (the default) none is, tau stays 1e-3 for 5 steps and then
-// grows. Each run stops once it has shown its case. (On level
-// 2, with the interface under-resolved before the refinement, the refined estimate falls by 2.8
+// settling the second step after the refinement and its retry are rejected (tau cut to
+// 3.05e-4; by t = 0.02, 3 rejections and tau down to 2.0e-4); with it (the default) none is, tau
+// stays 1e-3 for 5 steps and then grows. Each run stops once it has shown its case. (On level 2,
+// with the interface under-resolved before the refinement, the refined estimate falls by 2.8
 // from tau 1e-3 to 1e-4 and outlasts the 10 settling steps: one rejection after them.)
 TEST(ModificationJolt, TheAdaptiveStepSettlesAtItsTauAfterARefinement) {
   const int level = 3;
