@@ -11,6 +11,7 @@
 // m~ 0.01, k~ 0.1, sigma~ 1) to t = 0.2 with tau = 0.0025 for both models.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -30,24 +31,28 @@ constexpr int kLevel = 2;
 constexpr Real kTau = 0.0025;
 constexpr Real kEnd = 0.2;
 
-std::unique_ptr<Simulation> run(const SimulationSettings& s) {
+std::unique_ptr<Simulation> run(const SimulationSettings& s,
+                                std::vector<Real>* kinetic_energies = nullptr) {
   auto simulation = std::make_unique<Simulation>(shifted_ellipsoid(kLevel), s);
   simulation->initialize();
   const int steps = static_cast<int>(std::lround(kEnd / s.tau));
-  for (int n = 0; n < steps; ++n) simulation->step();
+  for (int n = 0; n < steps; ++n) {
+    const StepDiagnostics& d = simulation->step();
+    if (kinetic_energies) kinetic_energies->push_back(d.E_K);
+  }
   return simulation;
 }
 
-SimulationSettings overdamped_settings() {
-  SimulationSettings s = coarse_settings(kTau);
+SimulationSettings overdamped_settings(Real tau = kTau) {
+  SimulationSettings s = coarse_settings(tau);
   s.linear_solver = "mumps";
   s.model.model = ReducedModel::overdamped;
   return s;
 }
 
 // The full model whose overdamped limit overdamped_settings() is.
-SimulationSettings full_settings(Real delta, Real Re) {
-  const SimulationSettings od = overdamped_settings();
+SimulationSettings full_settings(Real delta, Real Re, Real tau = kTau) {
+  const SimulationSettings od = overdamped_settings(tau);
   SimulationSettings s = od;
   s.model.model = ReducedModel::full;
   s.model.Re = Re;
@@ -88,11 +93,12 @@ Series differences(const Simulation& od, const std::vector<Real>& deltas, Real R
               .rowwise().norm().maxCoeff();
     e.phi = l2_norm(od.surface().geometry(), full->fields().phi - od.fields().phi);
     series.d.push_back(e);
-    std::printf("Re %g, delta %.4f: delta E %.6f (od %.6f), V %.6f (od %.6f), E_K %.3f; |dE| %.3e "
+    std::printf("Re %g, delta %g: delta E %.6f (od %.6f), V %.6f (od %.6f), E_K %.3f; |dE| %.3e "
                 "|dV| %.3e max|dX| %.3e ||dphi|| %.3e\n",
                 Re, delta, delta * (d.E_GL + d.E_H), r.E_GL + r.E_H, d.volume, r.volume, d.E_K,
                 e.E, e.V, e.X, e.phi);
   }
+  if (deltas.size() < 2) return series;
   for (const auto& [name, member] :
        {std::pair{"E", &Difference::E}, std::pair{"V", &Difference::V},
         std::pair{"X", &Difference::X}, std::pair{"phi", &Difference::phi}}) {
@@ -112,13 +118,15 @@ bool falling(const Series& s, Real Difference::*e) {
 // Re = 100 keeps the viscous term 2 delta/Re small against the friction, so what is measured
 // is the O(delta) of inertia and the initial layer; Re = 1 shows how the viscous term slows
 // the approach on this mesh. All delta >= tau: with delta << tau the full model at tau = 0.01
-// is unstable (docs/model.md), at tau = 0.0025 it is not (down to delta = 1e-5, where the runs
-// differ by the O(tau) difference of the schemes: max |dX| 3.5e-5, ||dphi|| 1.3e-4).
+// is unstable (the next test); at tau = 0.0025 it is not, and delta = 1e-5 measures what is
+// left as delta -> 0, the O(tau) difference of the two schemes (the full model's
+// Cahn-Hilliard step transports phi by the lagged w^{n-1}, the overdamped step by w^n).
 TEST(OverdampedLimit, FullModelApproachesTheOverdampedRunAtFirstOrderInDelta) {
   const std::vector<Real> deltas{0.03, 0.01, 0.003};
   const std::unique_ptr<Simulation> od = run(overdamped_settings());
   const Series inviscid = differences(*od, deltas, 100);
   const Series viscous = differences(*od, deltas, 1);
+  const Difference floor = differences(*od, {1e-5}, 100).d[0];
   for (const auto member : {&Difference::E, &Difference::V, &Difference::X, &Difference::phi}) {
     EXPECT_TRUE(falling(inviscid, member));
     EXPECT_TRUE(falling(viscous, member));
@@ -134,9 +142,37 @@ TEST(OverdampedLimit, FullModelApproachesTheOverdampedRunAtFirstOrderInDelta) {
   const std::vector<Real> phi_orders = inviscid.orders(&Difference::phi, deltas);
   EXPECT_GT(phi_orders[1], 0.8);
   EXPECT_LT(phi_orders[1], 1.25);
+  // The schemes' difference: measured |dE| 5.2e-5, |dV| 2.8e-5, max |dX| 3.5e-5, ||dphi|| 1.3e-4,
+  // 2 % to 11 % of those at delta = 0.003, which is why phi's last order is below 1.
+  for (const auto member : {&Difference::E, &Difference::V, &Difference::X, &Difference::phi}) {
+    EXPECT_LT(floor.*member, 0.2 * (inviscid.d.back().*member));
+  }
   // With Re = 1 the difference of phi at delta = 0.003 is 9.7 times that of Re = 100 (measured
   // 1.13e-2 against 1.17e-3), the orders 0.21, 0.40.
   EXPECT_GT(viscous.d.back().phi, 3 * inviscid.d.back().phi);
+}
+
+// What the comparison above avoids: at tau = 0.01 and delta = tau/10 the full model's step is
+// unstable on this case. Its Cahn-Hilliard step transports phi by the lagged w^{n-1}; without
+// inertia that lag makes the scheme unstable (docs/model.md "The overdamped limit", why the
+// overdamped step solves Cahn-Hilliard in its flow system), and delta (u^n - u^{n-1})/tau is
+// what damps it.
+TEST(OverdampedLimit, FullModelWithFrictionTimeFarBelowTauIsUnstable) {
+  const Real tau = 0.01;
+  Real growth[2];  // E_K(0.2) / E_K(0.1)
+  int i = 0;
+  for (const Real delta : {0.003, 0.001}) {
+    std::vector<Real> E_K;
+    run(full_settings(delta, 100, tau), &E_K);
+    const Real half = E_K[E_K.size() / 2 - 1];
+    growth[i++] = E_K.back() / half;
+    std::printf("tau %.4f delta %.4f: E_K at t = 0.1, 0.2: %.4f, %.4f; last step's factor %.3f\n",
+                tau, delta, half, E_K.back(), E_K.back() / E_K[E_K.size() - 2]);
+  }
+  // delta = 0.3 tau: the flow decays as in the stable runs (measured 0.750 -> 0.527).
+  EXPECT_LT(growth[0], 1.0);
+  // delta = 0.1 tau: E_K grows geometrically, 1.45 per step at the end (0.851 -> 7.27).
+  EXPECT_GT(growth[1], 4.0);
 }
 
 }  // namespace
