@@ -69,9 +69,9 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
   AdaptationMarks marks;
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
     // The P2 map's B, not the model terms' B_h: a bisection keeps the P2 surface and its B, so
-    // refining lowers h_T |B|_T and the rule settles, while the projected normal's B_h resolves
-    // the kinks of the normal at element edges, grows on finer elements and refined necks again
-    // at every adaptation (docs/model.md "Mesh modification and adaptation").
+    // refining lowers h_T |B|_T, while the projected normal's B_h resolves the kinks of the
+    // normal at the old edges as curvature and grows on finer elements (docs/model.md
+    // "Mesh modification and adaptation").
     Real curvature = 0.0;
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       curvature = std::max(curvature, geometry.at(t, q).B.norm());
