@@ -221,16 +221,17 @@ TEST(ModificationJolt, TheAdaptiveStepSettlesAtItsTauAfterARefinement) {
       CoupledRun run(MeshRedistribution::incremental, level);
       for (int n = 0; n < 4; ++n) run.step(tau);
       if (refine) run.refine_band(true, h);
-      SurfaceFields before = run.fields;
-      std::array<VecX, 2> dphi, du;
+      // The controller's estimate, every step accepted at this tau.
+      TimeStepSettings ts;
+      ts.adaptive = true;
+      ts.tau = tau;
+      ts.tolerance = 1e9;
+      TimeStepController controller(ts);
       for (int k = 0; k < 2; ++k) {
         const SurfaceFields next = run.solve(tau);
-        dphi[k] = next.phi - run.fields.phi;
-        du[k] = next.u - run.fields.u;
+        estimate[tau][refine] = controller.judge(run.fields, next, tau).error;
         run.take(next);
       }
-      estimate[tau][refine] = 0.5 * std::max((dphi[1] - dphi[0]).lpNorm<Eigen::Infinity>(),
-                                             (du[1] - du[0]).lpNorm<Eigen::Infinity>());
     }
     std::printf("tau %.0e: estimate of the second step %.2e unrefined, %.2e refined\n", tau,
                 estimate[tau][0], estimate[tau][1]);
