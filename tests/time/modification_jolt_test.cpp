@@ -4,7 +4,7 @@
 // tangential defect, but not its normal one: the first step still jolts unless H^{n-1} is made
 // the curvature identity's H on the refined mesh. After that the solution still settles on the
 // refined mesh for several steps, which the adaptive step must not take for a time error. About
-// 4 min: validation.
+// 3 min: validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
