@@ -36,7 +36,8 @@ void add_critical_times_command(CLI::App& app) {
   cmd->add_option("--K0", options->K0, "thresholds of min K, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--output,-o", options->output, "CSV file (columns Re,kappa,T,level,K0)");
+  cmd->add_option("--output,-o", options->output,
+                  "CSV file (columns Re,kappa,T,level,K0,h_over_eps,T_coarser)");
   cmd->callback([options] { critical_times(*options); });
 }
 
