@@ -43,32 +43,6 @@ std::vector<Real> element_sizes(const TriangleMesh& mesh, const Points& nodes) {
   return h;
 }
 
-std::vector<Index> swap_marks(const TriangleMesh& mesh, const Points& nodes,
-                              Real min_angle_degrees) {
-  const std::vector<SwapQuality> quality = edge_swap_qualities(mesh, nodes);
-  std::vector<Index> candidates;
-  for (Index e = 0; e < mesh.n_edges(); ++e) {
-    const SwapQuality& s = quality[e];
-    if (s.swappable && s.min_angle_before < min_angle_degrees &&
-        s.min_angle_after > s.min_angle_before) {
-      candidates.push_back(e);
-    }
-  }
-  std::stable_sort(candidates.begin(), candidates.end(), [&](Index a, Index b) {
-    return quality[a].min_angle_before < quality[b].min_angle_before;
-  });
-  std::vector<bool> used(mesh.n_triangles(), false);
-  std::vector<Index> swap;
-  for (Index e : candidates) {
-    const auto& pair = mesh.edge_triangles(e);
-    if (!used[pair[0]] && !used[pair[1]]) {
-      used[pair[0]] = used[pair[1]] = true;
-      swap.push_back(e);
-    }
-  }
-  return swap;
-}
-
 AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
                                 const std::vector<int>& generation,
                                 const MarkingParameters& par) {
@@ -114,7 +88,26 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
     }
   }
 
-  marks.swap = swap_marks(mesh, geometry.nodes(), par.min_angle_degrees);
+  const std::vector<SwapQuality> quality = edge_swap_qualities(mesh, geometry.nodes());
+  std::vector<Index> candidates;
+  for (Index e = 0; e < mesh.n_edges(); ++e) {
+    const SwapQuality& s = quality[e];
+    if (s.swappable && s.min_angle_before < par.min_angle_degrees &&
+        s.min_angle_after > s.min_angle_before) {
+      candidates.push_back(e);
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [&](Index a, Index b) {
+    return quality[a].min_angle_before < quality[b].min_angle_before;
+  });
+  std::vector<bool> used(mesh.n_triangles(), false);
+  for (Index e : candidates) {
+    const auto& pair = mesh.edge_triangles(e);
+    if (!used[pair[0]] && !used[pair[1]]) {
+      used[pair[0]] = used[pair[1]] = true;
+      marks.swap.push_back(e);
+    }
+  }
   return marks;
 }
 

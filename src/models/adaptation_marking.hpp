@@ -54,12 +54,6 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
                                 const std::vector<int>& generation,
                                 const MarkingParameters& parameters);
 
-/// The swap set of AdaptationMarks: edges whose two flat vertex triangles have an angle below
-/// min_angle_degrees, swappable (edge_swap_qualities) and raised by the swap, no two on one
-/// triangle, the smallest angle first. nodes: at least the vertex positions.
-std::vector<Index> swap_marks(const TriangleMesh& mesh, const Points& nodes,
-                              Real min_angle_degrees);
-
 /// The band of MarkingParameters: triangles with a P2 node where |phi| < 1 - delta, grown by
 /// buffer_layers vertex-neighbour layers (flag per triangle).
 std::vector<bool> interface_band(const TriangleMesh& mesh, const VecX& phi, Real delta,

@@ -23,10 +23,6 @@ constexpr Real kOutsideBand = 1.5;
 // adapt() passes; two reach the fixed point in the tests (surface_adaptation_test.cpp).
 constexpr int max_passes = 4;
 
-// swap() rounds: a swap changes the angles of its pair only, so a round makes room for the
-// neighbours' swaps that shared a triangle with it; measured, two or three rounds empty the marks.
-constexpr int max_swap_rounds = 8;
-
 bool same_triangles(const TriangleMesh& a, const TriangleMesh& b) {
   return a.n_vertices() == b.n_vertices() && a.triangles() == b.triangles();
 }
@@ -124,21 +120,6 @@ AdaptationReport SurfaceAdaptation::adapt(DiscreteSurface& surface, SurfaceField
     report.swapped = static_cast<Index>(last.swap.size());
   }
   report.triangles_after = surface.mesh().n_triangles();
-  if (report.changed() && fields.H.size() > 0) fields.H = discrete_mean_curvature(surface);
-  return report;
-}
-
-AdaptationReport SurfaceAdaptation::swap(DiscreteSurface& surface, SurfaceFields& fields,
-                                         Real min_angle_degrees) {
-  AdaptationReport report;
-  report.triangles_before = report.triangles_after = surface.mesh().n_triangles();
-  for (int round = 0; round < max_swap_rounds; ++round) {
-    const std::vector<Index> edges =
-        swap_marks(surface.mesh(), surface.geometry().nodes(), min_angle_degrees);
-    if (edges.empty()) break;
-    apply(surface, fields, [&] { return bisection_.swap_edges(edges, surface.geometry().nodes()); });
-    report.swapped += static_cast<Index>(edges.size());
-  }
   if (report.changed() && fields.H.size() > 0) fields.H = discrete_mean_curvature(surface);
   return report;
 }

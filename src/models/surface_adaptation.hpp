@@ -37,11 +37,6 @@ class SurfaceAdaptation {
   /// that of the old mesh, and stepping from it would jolt the nodes (MODEL.md 8,
   /// tests/time/modification_jolt_test.cpp). Throws like modify_surface.
   AdaptationReport adapt(DiscreteSurface& surface, SurfaceFields& fields);
-  /// Edge swaps alone, for mesh quality between adaptations or without them (the marking
-  /// parameters are not used): rounds of swap_marks(min_angle_degrees), each applied as one
-  /// change through modify_surface (phi's integral restored), until a round marks nothing or
-  /// max_swap_rounds. After any swap H is the curvature identity's, as after adapt().
-  AdaptationReport swap(DiscreteSurface& surface, SurfaceFields& fields, Real min_angle_degrees);
   /// adapt() without the swaps and without changing H: for the initial mesh, whose fields are
   /// set afresh from the initial conditions on the new nodes.
   AdaptationReport refine(DiscreteSurface& surface, SurfaceFields& fields);

@@ -51,9 +51,7 @@ Simulation::Simulation(SurfaceMeshData surface, SimulationSettings settings)
     VESICLE_CHECK(settings_.adaptation->interval >= 1,
                   "mesh adaptation: the interval must be >= 1 step, got "
                       << settings_.adaptation->interval);
-  }
-  if (settings_.adaptation || settings_.swap_angle > 0) {
-    adaptation_ = std::make_unique<SurfaceAdaptation>(surface_, marking());
+    adaptation_ = std::make_unique<SurfaceAdaptation>(surface_, settings_.adaptation->marking);
   }
   make_solvers();
 }
@@ -72,36 +70,19 @@ void Simulation::make_solvers() {
 
 void Simulation::refresh_solvers() { make_solvers(); }
 
-MarkingParameters Simulation::marking() const {
-  // Swaps alone use no marking parameters.
-  return settings_.adaptation ? settings_.adaptation->marking : MarkingParameters{};
-}
-
 std::optional<AdaptationReport> Simulation::adapt_if_due() {
   VESICLE_CHECK(has_state_, "Simulation::adapt_if_due called before initialize()");
   if (!adaptation_) return std::nullopt;
-  const bool adapt =
-      settings_.adaptation &&
-      ((step_ > 0 && step_ % settings_.adaptation->interval == 0) ||
-       adaptation_->interface_outside_band(surface_, fields_.phi));
-  const auto swap_due = [&] {
-    return settings_.swap_angle > 0 &&
-           mesh_quality(surface_.mesh(), surface_.geometry().nodes()).min_angle_degrees <
-               settings_.swap_angle;
-  };
-  if (!adapt && !swap_due()) return std::nullopt;
+  const bool scheduled = step_ > 0 && step_ % settings_.adaptation->interval == 0;
+  if (!scheduled && !adaptation_->interface_outside_band(surface_, fields_.phi)) {
+    return std::nullopt;
+  }
   const auto start = Clock::now();
   const SimulationState before = state();
   const std::vector<std::int64_t> history = adaptation_->bisection().history();
   AdaptationReport report;
   try {
-    if (adapt) report = adaptation_->adapt(surface_, fields_);
-    if (swap_due()) {
-      const AdaptationReport swaps = adaptation_->swap(surface_, fields_, settings_.swap_angle);
-      report.swapped += swaps.swapped;
-      report.triangles_after = swaps.triangles_after;
-      if (!adapt) report.triangles_before = swaps.triangles_before;
-    }
+    report = adaptation_->adapt(surface_, fields_);
   } catch (const Error&) {
     // A degenerate element in a later change of the same adaptation: go back whole.
     restore_mesh(history, before.nodes, "the mesh before the adaptation");
@@ -124,14 +105,14 @@ std::optional<AdaptationReport> Simulation::adapt_if_due() {
 
 void Simulation::restore_mesh(const std::vector<std::int64_t>& history, const Points& nodes,
                               const std::string& what) {
-  VESICLE_CHECK(adaptation_,
-                what << ": holds an adapted mesh, but this run neither adapts nor swaps edges");
+  VESICLE_CHECK(adaptation_, what << ": holds an adapted mesh, but this run does not adapt");
   NewestVertexBisection forest = NewestVertexBisection::from_history(history, what);
   VESICLE_CHECK(nodes.rows() == forest.mesh().n_p2_nodes(),
                 what << ": " << nodes.rows() << " nodes for a mesh of "
                      << forest.mesh().n_p2_nodes() << " P2 nodes");
   surface_.replace({forest.mesh(), nodes});
-  adaptation_ = std::make_unique<SurfaceAdaptation>(std::move(forest), surface_, marking(), what);
+  adaptation_ = std::make_unique<SurfaceAdaptation>(std::move(forest), surface_,
+                                                    settings_.adaptation->marking, what);
 }
 
 SimulationState Simulation::state() const {

@@ -45,9 +45,6 @@ struct SimulationSettings {
   /// Adapt the mesh to the fields (the surface given to Simulation is the base mesh); none: the
   /// mesh keeps its triangulation.
   std::optional<MeshAdaptationSettings> adaptation;
-  /// Degrees: before a step whose mesh has an angle below this, swap edges (SurfaceAdaptation::
-  /// swap), with or without adaptation; 0 = only the adaptation's swaps.
-  Real swap_angle = 0;
 };
 
 /// Everything the next step depends on besides the settings and the mesh connectivity: what a
@@ -89,17 +86,16 @@ class Simulation {
   const StepDiagnostics& step() { return step(settings_.tau); }
 
   /// With adaptation, adapts the mesh to the fields if it is due (every interval steps, or the
-  /// interface has left the refined band); with swap_angle, swaps edges if the mesh has an angle
-  /// below it; returns the report (none if neither can happen); the next step's diagnostics
+  /// interface has left the refined band) and returns the report; the next step's diagnostics
   /// carry the energy jump. Call it between steps (RunLoop does); state() afterwards is of the
   /// new mesh. Throws vesicle::Error like modify_surface; the state is then unchanged.
   std::optional<AdaptationReport> adapt_if_due();
-  /// The refinement and swap history of the mesh (null without adaptation and swaps): what a checkpoint
+  /// The refinement history of the adapted mesh (null without adaptation): what a checkpoint
   /// stores besides state().
   const SurfaceAdaptation* adaptation() const { return adaptation_.get(); }
   /// Continues a checkpoint's mesh: the leaf mesh of `history` (NewestVertexBisection::history)
   /// with `nodes`, before restore(). Throws vesicle::Error naming `what` if the history is not
-  /// one of this base mesh's or this simulation neither adapts nor swaps.
+  /// one of this base mesh's or this simulation does not adapt.
   void restore_mesh(const std::vector<std::int64_t>& history, const Points& nodes,
                     const std::string& what);
 
@@ -124,8 +120,6 @@ class Simulation {
 
  private:
   void make_solvers();
-  /// The adaptation's marking parameters (defaults for swaps alone, which use none).
-  MarkingParameters marking() const;
   /// The initial fields on the current nodes, after the pre-relaxation of a moving surface.
   void set_initial_fields();
   void check_moved_mesh(const StepDiagnostics& d) const;

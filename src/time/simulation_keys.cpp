@@ -104,7 +104,6 @@ ConfigSchema make_simulation_schema() {
   s.declare_integer("adapt_buffer_layers", 2, R::at_least(0),  "", "adapt: triangle layers (sharing a vertex) added around the band, so that the interface stays inside it between adaptations");
   s.declare_real   ("adapt_curvature_bound", 1.0, R::greater_than(0), "1", "adapt: refine triangles where h |B_h| exceeds this (necks; |B_h| = sqrt(2) on the unit sphere)");
   s.declare_real   ("adapt_swap_angle", 15.0, R::closed(0, 60), "deg", "adapt: swap edges whose triangles have an angle below this, if the swap raises it; 0 = no swaps");
-  s.declare_real   ("swap_angle", 0.0, R::closed(0, 60), "deg", "before every step whose mesh has an angle below this, swap edges of its thin triangles where a swap raises the angle (MODEL.md 8; phi's integral kept), with or without adapt; 0 = no swaps but the adaptation's (docs/results/mesh_quality.md)");
 
   s.begin_group("linear solver");
   s.declare_choice ("linear_solver", "lagged_mumps", {"lagged_mumps", "lagged_mumps_single", "lagged_umfpack", "lagged_sparselu", "mumps", "umfpack", "sparselu"},

@@ -108,7 +108,6 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
   s.relax_max_iterations = static_cast<int>(c.get_int("pre_relax_steps"));
   s.relax_tolerance = c.get_real("pre_relax_tol");
   s.min_angle_limit = c.get_real("min_angle_limit");
-  s.swap_angle = c.get_real("swap_angle");
   if (c.get_bool("adapt")) {
     MeshAdaptationSettings a;
     a.interval = static_cast<int>(c.get_int("adapt_interval"));

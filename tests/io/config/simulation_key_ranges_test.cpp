@@ -92,8 +92,6 @@ const std::vector<RangeCase>& range_cases() {
       {"adapt_curvature_bound", "0", "> 0", "1e-9"},
       {"adapt_swap_angle", "-1", "in [0, 60]", "0"},
       {"adapt_swap_angle", "61", "in [0, 60]", "60"},
-      {"swap_angle", "-1", "in [0, 60]", "0"},
-      {"swap_angle", "61", "in [0, 60]", "60"},
   };
   return cases;
 }
