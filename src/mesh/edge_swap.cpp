@@ -116,6 +116,9 @@ std::vector<SwapQuality> edge_swap_qualities(const TriangleMesh& mesh, const Poi
                                         min_angle_degrees(x(quad.q), x(quad.p), x(quad.d)));
     quality.min_angle_after = std::min(min_angle_degrees(x(quad.p), x(quad.d), x(quad.c)),
                                        min_angle_degrees(x(quad.d), x(quad.q), x(quad.c)));
+    const Vec3 n1 = (x(quad.q) - x(quad.p)).cross(x(quad.c) - x(quad.p));
+    const Vec3 n2 = (x(quad.p) - x(quad.q)).cross(x(quad.d) - x(quad.q));
+    quality.bend_degrees = std::atan2(n1.cross(n2).norm(), n1.dot(n2)) * 180.0 / std::numbers::pi;
     quality.swappable = edges.find(quad.c, quad.d) < 0 && strictly_convex(unfold(quad, vertices));
   }
   return qualities;

@@ -12,10 +12,12 @@ namespace vesicle {
 /// The smallest interior angle (degrees) of the two flat vertex triangles on an edge, as they are
 /// and after a swap, and whether the edge can be swapped: the unfolded quadrilateral is strictly
 /// convex (the swap folds nothing) and the other diagonal is not an edge already (a vertex of
-/// valence 3).
+/// valence 3). The bend is the angle (degrees) between the two flat triangles' normals: the swap
+/// moves the P2 surface by its interpolation error, which grows with it.
 struct SwapQuality {
   Real min_angle_before = 0;
   Real min_angle_after = 0;
+  Real bend_degrees = 0;
   bool swappable = false;
 };
 

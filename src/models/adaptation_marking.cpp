@@ -93,7 +93,7 @@ AdaptationMarks mark_adaptation(const DiscreteSurface& surface, const VecX& phi,
   for (Index e = 0; e < mesh.n_edges(); ++e) {
     const SwapQuality& s = quality[e];
     if (s.swappable && s.min_angle_before < par.min_angle_degrees &&
-        s.min_angle_after > s.min_angle_before) {
+        s.min_angle_after > s.min_angle_before && s.bend_degrees <= par.max_swap_bend_degrees) {
       candidates.push_back(e);
     }
   }

@@ -28,8 +28,11 @@ struct MarkingParameters {
   /// 2 (adapt_max_level - level) for an icosphere).
   int max_generation = 1000;
   /// Edges whose two triangles have an angle below this (degrees) are swapped, if the swap is
-  /// possible and raises the smaller angle.
+  /// possible and raises the smaller angle ...
   Real min_angle_degrees = 20;
+  /// ... and the pair bends by at most this (degrees, SwapQuality::bend_degrees): at a neck the
+  /// swaps of bent pairs move the P2 surface's curvature (docs/results/adaptive_meshes.md).
+  Real max_swap_bend_degrees = 180;
 };
 
 /// The sets of one marking, all in the numbering of the marked mesh. Refining, coarsening and

@@ -119,6 +119,7 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
     mark.curvature_bound = c.get_real("adapt_curvature_bound");
     mark.max_generation = 2 * static_cast<int>(c.get_int("adapt_max_level") - c.get_int("level"));
     mark.min_angle_degrees = c.get_real("adapt_swap_angle");
+    mark.max_swap_bend_degrees = c.get_real("adapt_swap_bend");
     if (surface_from_keys) a.initial_surface = exact_surface(c);
     s.adaptation = a;
   }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/error.hpp"
 #include "mesh/edge_lookup.hpp"
 #include "mesh/icosphere.hpp"
@@ -43,6 +45,30 @@ TEST(EdgeSwap, SwappingABadPairRaisesItsSmallestAngle) {
   EXPECT_GE(EdgeLookup(repaired.mesh).find(p, q), 0);
   EXPECT_EQ(repaired.mesh.n_edges(), data.mesh.n_edges());
   ASSERT_NO_THROW(repaired.mesh.check_closed_surface("swapped back mesh"));
+}
+
+// The bend of a pair is the angle between its faces' normals: on the icosahedron the supplement
+// of the dihedral angle arccos(-sqrt(5)/3), 41.81 degrees, at every edge; 0 where the pair is flat.
+TEST(EdgeSwap, TheBendIsTheAngleBetweenThePairsNormals) {
+  const SurfaceMeshData icosahedron = make_icosphere(0);
+  const Real expected = 180.0 - std::acos(-std::sqrt(5.0) / 3.0) * 180.0 / M_PI;
+  for (const SwapQuality& q : edge_swap_qualities(icosahedron.mesh, icosahedron.nodes)) {
+    EXPECT_NEAR(q.bend_degrees, expected, 1e-12);
+  }
+  Points flat = icosahedron.nodes;
+  const auto& pair = icosahedron.mesh.edge_triangles(0);
+  const auto [p, q] = icosahedron.mesh.edge(0);
+  // Move the pair's far vertex of the second triangle into the plane of the first.
+  Index d = -1;
+  for (Index v : icosahedron.mesh.triangle(pair[1])) {
+    if (v != p && v != q) d = v;
+  }
+  Index c = -1;
+  for (Index v : icosahedron.mesh.triangle(pair[0])) {
+    if (v != p && v != q) c = v;
+  }
+  flat.row(d) = flat.row(p) + flat.row(q) - flat.row(c);
+  EXPECT_NEAR(edge_swap_qualities(icosahedron.mesh, flat)[0].bend_degrees, 0.0, 1e-6);
 }
 
 TEST(EdgeSwap, TheNewEdgeNodeLiesInTheOldPairAndTheOthersAreOldNodes) {

@@ -328,6 +328,30 @@ TEST(AdaptationMarking, SwapsRaiseTheMinimumAngle) {
   EXPECT_LT(after, before);
 }
 
+// A bend bound leaves the pairs that bend more unswapped and keeps the others.
+TEST(AdaptationMarking, SwapsOnlyPairsThatBendWithinTheBound) {
+  const SurfaceMeshData data = make_ellipsoid(2, 1.0, 0.25, 0.25);
+  const DiscreteSurface surface(data, rule(), ShapeOperatorMethod::p2_map);
+  MarkingParameters par = band_only(0.1, 0);
+  par.min_angle_degrees = 20;
+  const VecX phi = VecX::Ones(data.nodes.rows());
+  const std::vector<int> g(data.mesh.n_triangles(), 0);
+  const std::vector<Index> all = mark_adaptation(surface, phi, g, par).swap;
+  const std::vector<SwapQuality> quality = edge_swap_qualities(data.mesh, data.nodes);
+  std::vector<Real> bends;
+  for (Index e : all) bends.push_back(quality[e].bend_degrees);
+  std::sort(bends.begin(), bends.end());
+  ASSERT_GE(bends.size(), 4u);
+  ASSERT_LT(bends.front(), bends.back());
+  par.max_swap_bend_degrees = bends[bends.size() / 2];
+  const std::vector<Index> bounded = mark_adaptation(surface, phi, g, par).swap;
+  std::printf("%zu swaps, bends %.1f to %.1f degrees; %zu within %.1f\n", all.size(),
+              bends.front(), bends.back(), bounded.size(), par.max_swap_bend_degrees);
+  ASSERT_FALSE(bounded.empty());
+  EXPECT_LT(bounded.size(), all.size());
+  for (Index e : bounded) EXPECT_LE(quality[e].bend_degrees, par.max_swap_bend_degrees);
+}
+
 TEST(AdaptationMarking, RejectsBadInput) {
   const SurfaceMeshData data = make_icosphere(1);
   const DiscreteSurface surface(data, rule(), ShapeOperatorMethod::p2_map);

@@ -92,6 +92,8 @@ const std::vector<RangeCase>& range_cases() {
       {"adapt_curvature_bound", "0", "> 0", "1e-9"},
       {"adapt_swap_angle", "-1", "in [0, 60]", "0"},
       {"adapt_swap_angle", "61", "in [0, 60]", "60"},
+      {"adapt_swap_bend", "-1", "in [0, 180]", "0"},
+      {"adapt_swap_bend", "181", "in [0, 180]", "180"},
   };
   return cases;
 }
