@@ -127,6 +127,7 @@ SimulationSetup make_simulation_setup(const Config& c, std::optional<SurfaceMesh
   ts.adaptive = c.get_bool("adaptive_tau");
   ts.tau = s.tau;
   ts.tolerance = c.get_real("tau_tolerance");
+  ts.velocity_is_state = m.has_inertia();
   ts.rule = c.get_string("tau_rule") == "pi" ? StepSizeRule::pi : StepSizeRule::elementary;
   ts.tau_min = c.get_real("tau_min");
   ts.tau_max = c.get_real("tau_max");

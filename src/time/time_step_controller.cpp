@@ -47,8 +47,11 @@ TimeStepController::Verdict TimeStepController::judge(const SurfaceFields& befor
     state_.tau = tau;  // nothing to extrapolate from yet, or not since a mesh modification
   } else {
     const Real r = tau / state_.previous_tau;
-    const Real defect = std::max(extrapolation_defect(dphi, state_.previous_dphi, r),
-                                 extrapolation_defect(du, state_.previous_du, r));
+    // Without inertia the material displacement tau u takes u's place: tau_n u_n - r tau_{n-1}
+    // u_{n-1} = tau_n du_n.
+    const Real defect_u = s.velocity_is_state ? extrapolation_defect(du, state_.previous_du, r)
+                                              : tau * du.lpNorm<Eigen::Infinity>();
+    const Real defect = std::max(extrapolation_defect(dphi, state_.previous_dphi, r), defect_u);
     verdict.error = tau / (tau + state_.previous_tau) * defect;
     if (state_.settling_steps > 0 && verdict.error > s.tolerance) {
       state_.tau = tau;

@@ -22,6 +22,10 @@ struct TimeStepSettings {
   StepSizeRule rule = StepSizeRule::elementary;  ///< adaptive: the step size update
   Real tau = 1e-3;          ///< the fixed step; the first step when adaptive
   Real tolerance = 1e-3;    ///< adaptive: allowed local error per step (max norm of phi and u)
+  /// adaptive: u carries memory from step to step (a model with inertia), so the estimate
+  /// compares its increments; without inertia u is a rate set by the state, and the estimate
+  /// compares the material displacements tau u instead (see TimeStepController).
+  bool velocity_is_state = true;
   Real tau_min = 1e-7;      ///< adaptive: smallest step; also the floor of failure retries
   Real tau_max = 1e-1;      ///< adaptive: largest step
   Real max_growth = 2;      ///< adaptive: tau grows by at most this factor per step
@@ -53,7 +57,13 @@ struct TimeStepControllerState {
 /// phi and of the velocity u with the linear extrapolation of the previous increments:
 ///   e = tau_n / (tau_n + tau_{n-1}) * max over x in {phi, u} of |dx_n - r dx_{n-1}|_inf,
 /// r = tau_n / tau_{n-1} (the Milne estimate of backward Euler with a linear predictor, e ~
-/// tau^2 x''/2). u matters on its own: with inertia it carries memory from step to step. The
+/// tau^2 x''/2). u matters on its own: with inertia it carries memory from step to step.
+/// Without inertia (velocity_is_state false: the overdamped limit) u is not a state but the
+/// rate of the material displacement, x = X with dx_n = tau_n u_n, so its term is
+/// tau_n |du_n|_inf (~ tau^2 u'): the nodal u there changes in every step by an amount that does
+/// not scale with tau (the BGN redistribution moves the nodes by an amount that does not), which
+/// the extrapolation of du reads as an error that does not fall with tau and that drove tau to
+/// tau_min (docs/model.md "Time step control"). The
 /// node update Y^n does not enter: its tangential part is the mesh redistribution of the BGN
 /// equations, which does not scale with tau (an estimate including it drove tau to tau_min in a
 /// run), and its normal part is tau u.nu. The step is rejected if e > tolerance; the next tau is

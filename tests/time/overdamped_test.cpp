@@ -15,6 +15,8 @@
 #include "models/energies.hpp"
 #include "models/material_functions.hpp"
 #include "run_fixtures.hpp"
+#include "time/run_loop.hpp"
+#include "time/time_step_controller.hpp"
 
 namespace vesicle {
 namespace {
@@ -140,6 +142,73 @@ TEST(Overdamped, GlobalAreaConstraintKeepsTheAreaAndTheEnergyLaw) {
               r.p_end, p_formula, r.uH / r.abs_uH);
   EXPECT_LT(std::abs(r.uH), 3e-2 * r.abs_uH);
   EXPECT_NEAR(p_formula, r.p_end, 3e-2 * std::abs(r.p_end));
+}
+
+// The adaptive step's error estimate (TimeStepController with velocity_is_state false, as
+// simulation_setup sets it for the overdamped limit): phi and the material displacement tau u.
+TimeStepSettings adaptive_overdamped(Real tau, Real tolerance) {
+  TimeStepSettings t;
+  t.adaptive = true;
+  t.velocity_is_state = false;
+  t.tau = tau;
+  t.tolerance = tolerance;
+  return t;
+}
+
+// Steps of h to t = 0.05, then one of 2h (r = 2): the estimate of that step.
+Real estimate_after_doubling(Real h) {
+  Simulation simulation(shifted_ellipsoid(2), overdamped(coarse_settings(h)));
+  simulation.initialize();
+  TimeStepController controller(adaptive_overdamped(h, 1e30));  // judges, never rejects
+  const int steps = static_cast<int>(std::lround(0.05 / h));
+  Real e = 0;
+  for (int n = 0; n <= steps; ++n) {
+    const Real tau = n < steps ? h : 2 * h;
+    const SurfaceFields before = simulation.fields();
+    simulation.step(tau);
+    e = controller.judge(before, simulation.fields(), tau).error;
+  }
+  return e;
+}
+
+// A local error estimate of backward Euler falls like tau^2. Measured 1.768e-3 and 5.322e-4
+// (order 1.73); the full model's estimate from the increments of u instead, 6.245e-2 and
+// 1.781e-2 here, falls as well on this case, but not once the steps are small (next test).
+TEST(Overdamped, TheStepErrorEstimateFallsLikeTauSquared) {
+  const Real coarse = estimate_after_doubling(0.01), fine = estimate_after_doubling(0.005);
+  const Real order = std::log2(coarse / fine);
+  std::printf("overdamped step error estimate after doubling h = 0.01, 0.005: %.3e, %.3e "
+              "(order %.2f)\n", coarse, fine, order);
+  EXPECT_GT(order, 1.5);  // a first-order or constant estimate gives 1 or 0
+}
+
+// The same case with the adaptive step at tolerance 1e-3 to t = 0.2. Measured: 14 steps, 1
+// rejected, tau 0.0051 to 0.028. With the increments of u in the estimate (velocity_is_state
+// true) the run stays at tau_min = 1e-7 (max_steps at t = 0.01, 90 of 100 steps rejected): the
+// nodal u changes in every step by an amount that does not scale with tau (the estimate of a
+// doubled step after steps of 0.01 is 1.2e-2 at h = 1e-3 and 1.2e-1 at h = 1e-5), as the BGN
+// redistribution moves the nodes by 7.7e-5 per step at tau = 1e-5 (tau |u| = 1.2e-5).
+TEST(Overdamped, AnAdaptiveRunReachesItsEndWithoutCollapsing) {
+  Simulation simulation(shifted_ellipsoid(2), overdamped(coarse_settings(0.01)));
+  simulation.initialize();
+  TimeStepController controller(adaptive_overdamped(0.01, 1e-3));
+  StopCriteria stop;
+  stop.t_end = testing::kEndTime;
+  stop.max_steps = 100;
+  Real tau_min = 1, tau_max = 0;
+  RunHooks hooks;
+  hooks.on_step = [&](const Simulation& s) {
+    tau_min = std::min(tau_min, s.diagnostics().tau);
+    tau_max = std::max(tau_max, s.diagnostics().tau);
+  };
+  RunLoop loop(simulation, nullptr, stop, controller, hooks);
+  const RunResult r = loop.run();
+  std::printf("adaptive overdamped run to t = %.2f: %s at t = %.4f after %lld steps (%d rejected), "
+              "tau in [%.3g, %.3g]\n",
+              stop.t_end, to_string(r.reason).c_str(), simulation.time(),
+              static_cast<long long>(simulation.step_count()), r.rejected, tau_min, tau_max);
+  EXPECT_EQ(r.reason, StopReason::end_time) << to_string(r.reason);
+  EXPECT_GT(tau_min, 1e-4);
 }
 
 // The sphere with phi = 1/2 (W(1/2) = 9/64, not a minimum of W): the GL normal force

@@ -183,6 +183,38 @@ TEST(TimeStepController, VelocityCountsLikePhi) {
   EXPECT_NEAR(c.judge(f[1], f[2], 0.01).error, 5.0 * 0.01 * 0.01, 1e-15);
 }
 
+// Without inertia (the overdamped limit) u is the rate of the material displacement X: for
+// u = b t, X = b t^2 / 2, the estimate is backward Euler's local error of X, tau^2 b / 2. A
+// jump c of u in every step that does not scale with tau (what the BGN redistribution adds to
+// the overdamped u) counts as tau c, vanishing with tau, where the increments of u would give
+// the step-size independent w |c - r c|.
+TEST(TimeStepController, WithoutInertiaTheVelocityCountsAsTheDisplacementRate) {
+  TimeStepSettings s = adaptive(0.01, 1.0);
+  s.velocity_is_state = false;
+  TimeStepController c(s);
+  SurfaceFields f[3];
+  for (int n = 0; n < 3; ++n) {
+    f[n].phi = VecX::Zero(2);
+    f[n].u = VecX::Constant(6, 5.0 * n * 0.01);  // u = b t, b = 5
+  }
+  c.judge(f[0], f[1], 0.01);
+  EXPECT_NEAR(c.judge(f[1], f[2], 0.01).error, 5.0 * 0.01 * 0.01 / 2, 1e-15);
+  for (const Real tau : {1e-3, 1e-6}) {
+    TimeStepSettings at_tau = adaptive(tau, 1.0);
+    at_tau.tau_min = 1e-9;
+    TimeStepController by_velocity(at_tau);
+    at_tau.velocity_is_state = false;
+    TimeStepController by_displacement(at_tau);
+    for (int n = 0; n < 3; ++n) f[n].u = VecX::Constant(6, 0.1 * n);  // c = 0.1 per step
+    by_velocity.judge(f[0], f[1], tau);
+    by_displacement.judge(f[0], f[1], tau);
+    // The second step is twice as long (r = 2): w = 2/3.
+    EXPECT_NEAR(by_velocity.judge(f[1], f[2], 2 * tau).error, 2.0 / 3 * 0.1, 1e-15);
+    EXPECT_NEAR(by_displacement.judge(f[1], f[2], 2 * tau).error, 2.0 / 3 * 2 * tau * 0.1,
+                1e-15);
+  }
+}
+
 // A problem whose error estimate grows like C tau^4 rather than tau^2, as it does in the fast
 // phase of a run (docs/benchmarks.md, "Adaptive time step"): each step's increment of phi is
 // the extrapolation of the last accepted one plus a defect that makes e = C tau^4 exactly.
