@@ -61,9 +61,10 @@ struct TimeStepControllerState {
 /// Without inertia (velocity_is_state false: the overdamped limit) u is not a state but the
 /// rate of the material displacement, x = X with dx_n = tau_n u_n, so its term is
 /// tau_n |du_n|_inf (~ tau^2 u'): the nodal u there changes in every step by an amount that does
-/// not scale with tau (the BGN redistribution moves the nodes by an amount that does not), which
-/// the extrapolation of du reads as an error that does not fall with tau and that drove tau to
-/// tau_min (docs/model.md "Time step control"). The
+/// not scale with tau (the BGN redistribution moves the nodes by one, and u, the algebraic
+/// variable of a stiff implicit step, depends on tau itself), which the extrapolation of du
+/// reads as an error that does not fall with tau and that drove tau to tau_min (docs/model.md
+/// "Time step control"). The
 /// node update Y^n does not enter: its tangential part is the mesh redistribution of the BGN
 /// equations, which does not scale with tau (an estimate including it drove tau to tau_min in a
 /// run), and its normal part is tau u.nu. The step is rejected if e > tolerance; the next tau is

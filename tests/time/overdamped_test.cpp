@@ -186,8 +186,9 @@ TEST(Overdamped, TheStepErrorEstimateFallsLikeTauSquared) {
 // rejected, tau 0.0051 to 0.028. With the increments of u in the estimate (velocity_is_state
 // true) the run stays at tau_min = 1e-7 (max_steps at t = 0.01, 90 of 100 steps rejected): the
 // nodal u changes in every step by an amount that does not scale with tau (the estimate of a
-// doubled step after steps of 0.01 is 1.2e-2 at h = 1e-3 and 1.2e-1 at h = 1e-5), as the BGN
-// redistribution moves the nodes by 7.7e-5 per step at tau = 1e-5 (tau |u| = 1.2e-5).
+// doubled step after steps of 0.01 is 1.2e-2 at h = 1e-3 and 1.2e-1 at h = 1e-5); the BGN
+// redistribution moves the nodes by 7.7e-5 per step at tau = 1e-5 (tau |u| = 1.2e-5), and |u|
+// goes from 0.857 to 1.162 in the first step after tau falls from 0.01 to 1e-5.
 TEST(Overdamped, AnAdaptiveRunReachesItsEndWithoutCollapsing) {
   Simulation simulation(shifted_ellipsoid(2), overdamped(coarse_settings(0.01)));
   simulation.initialize();
