@@ -9,7 +9,6 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -83,18 +82,11 @@ CurvedMeasures curved_measures(const TriangleMesh& mesh, const Points& nodes) {
 
 /// Smallest interior angle of each flat vertex triangle, in degrees (#triangles x 1).
 VecX min_angle_per_triangle(const TriangleMesh& mesh, const Points& nodes) {
-  auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
-    const Vec3 u = q - p;
-    const Vec3 w = r - p;
-    return std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / std::numbers::pi;
-  };
   VecX result(mesh.n_triangles());
   for (Index t = 0; t < mesh.n_triangles(); ++t) {
     const auto& tri = mesh.triangle(t);
-    const Vec3 x0 = nodes.row(tri[0]).transpose();
-    const Vec3 x1 = nodes.row(tri[1]).transpose();
-    const Vec3 x2 = nodes.row(tri[2]).transpose();
-    result[t] = std::min({angle(x0, x1, x2), angle(x1, x2, x0), angle(x2, x0, x1)});
+    result[t] = min_angle_degrees(nodes.row(tri[0]).transpose(), nodes.row(tri[1]).transpose(),
+                                  nodes.row(tri[2]).transpose());
   }
   return result;
 }

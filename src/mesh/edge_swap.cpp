@@ -2,29 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <unordered_map>
 
 #include "common/error.hpp"
 #include "mesh/edge_lookup.hpp"
+#include "mesh/mesh_quality.hpp"
 
 namespace vesicle {
 
 namespace {
 
 using Triangle = TriangleMesh::Triangle;
-
-Real min_angle_degrees(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const std::array<Vec3, 3> x{a, b, c};
-  Real smallest = 180.0;
-  for (int j = 0; j < 3; ++j) {
-    const Vec3 u = x[(j + 1) % 3] - x[j];
-    const Vec3 w = x[(j + 2) % 3] - x[j];
-    smallest =
-        std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / std::numbers::pi);
-  }
-  return smallest;
-}
 
 // The pair of triangles on an edge: t1 traverses it from p to q, t2 from q to p; c and d are their
 // third vertices. Swapped, they become (p, d, c) and (d, q, c).
@@ -118,7 +106,7 @@ std::vector<SwapQuality> edge_swap_qualities(const TriangleMesh& mesh, const Poi
                                        min_angle_degrees(x(quad.d), x(quad.q), x(quad.c)));
     const Vec3 n1 = (x(quad.q) - x(quad.p)).cross(x(quad.c) - x(quad.p));
     const Vec3 n2 = (x(quad.p) - x(quad.q)).cross(x(quad.d) - x(quad.q));
-    quality.bend_degrees = std::atan2(n1.cross(n2).norm(), n1.dot(n2)) * 180.0 / std::numbers::pi;
+    quality.bend_degrees = angle_degrees(n1, n2);
     quality.swappable = edges.find(quad.c, quad.d) < 0 && strictly_convex(unfold(quad, vertices));
   }
   return qualities;

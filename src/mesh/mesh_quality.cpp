@@ -15,14 +15,16 @@ namespace {
 
 Vec3 vertex_position(const Points& nodes, Index v) { return nodes.row(v).transpose(); }
 
-// Interior angle at p between the edges to q and r, in degrees.
-Real angle_degrees(const Vec3& p, const Vec3& q, const Vec3& r) {
-  const Vec3 u = q - p;
-  const Vec3 w = r - p;
+}  // namespace
+
+Real angle_degrees(const Vec3& u, const Vec3& w) {
   return std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / std::numbers::pi;
 }
 
-}  // namespace
+Real min_angle_degrees(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return std::min({angle_degrees(b - a, c - a), angle_degrees(c - b, a - b),
+                   angle_degrees(a - c, b - c)});
+}
 
 MeshQuality mesh_quality(const TriangleMesh& mesh, const Points& nodes) {
   VESICLE_CHECK(nodes.rows() >= mesh.n_vertices(),
@@ -47,7 +49,8 @@ MeshQuality mesh_quality(const TriangleMesh& mesh, const Points& nodes) {
     const Vec3 x1 = vertex_position(nodes, tri[1]);
     const Vec3 x2 = vertex_position(nodes, tri[2]);
     for (const Real angle :
-         {angle_degrees(x0, x1, x2), angle_degrees(x1, x2, x0), angle_degrees(x2, x0, x1)}) {
+         {angle_degrees(x1 - x0, x2 - x0), angle_degrees(x2 - x1, x0 - x1),
+          angle_degrees(x0 - x2, x1 - x2)}) {
       q.min_angle_degrees = std::min(q.min_angle_degrees, angle);
       q.max_angle_degrees = std::max(q.max_angle_degrees, angle);
     }

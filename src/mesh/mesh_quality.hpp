@@ -25,6 +25,12 @@ struct MeshQuality {
   Index euler_characteristic = 0;  ///< V - E + F
 };
 
+/// The angle between u and w in degrees, by atan2(|u x w|, u . w): accurate near 0 and 180.
+Real angle_degrees(const Vec3& u, const Vec3& w);
+
+/// The smallest interior angle of the flat triangle (a, b, c), in degrees.
+Real min_angle_degrees(const Vec3& a, const Vec3& b, const Vec3& c);
+
 /// Quality of the flat triangulation of `mesh` with vertex positions nodes.row(v),
 /// v < mesh.n_vertices(). `nodes` may be the full P2 node array (n_p2_nodes x 3) or just the
 /// vertices (n_vertices x 3). Throws vesicle::Error if nodes has fewer than n_vertices rows.

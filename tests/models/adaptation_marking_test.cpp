@@ -17,6 +17,7 @@
 #include "mesh/edge_swap.hpp"
 #include "mesh/ellipsoid.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "mesh/newest_vertex_bisection.hpp"
 #include "models/initial_conditions.hpp"
 #include "models/surface_modification.hpp"
@@ -292,13 +293,8 @@ TEST(AdaptationMarking, TheCurvatureRuleReadsTheP2SurfaceWhateverTheShapeOperato
 Index thin_triangles(const TriangleMesh& mesh, const Points& vertices, Real min_angle) {
   Index n = 0;
   for (const auto& t : mesh.triangles()) {
-    Real smallest = 180;
-    for (int j = 0; j < 3; ++j) {
-      const Vec3 a = (vertices.row(t[(j + 1) % 3]) - vertices.row(t[j])).transpose();
-      const Vec3 b = (vertices.row(t[(j + 2) % 3]) - vertices.row(t[j])).transpose();
-      smallest = std::min(smallest, std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI);
-    }
-    n += smallest < min_angle;
+    n += min_angle_degrees(vertices.row(t[0]).transpose(), vertices.row(t[1]).transpose(),
+                           vertices.row(t[2]).transpose()) < min_angle;
   }
   return n;
 }

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "mesh/edge_swap.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "run_fixtures.hpp"
 
 namespace vesicle {
@@ -34,10 +34,6 @@ SimulationSettings furrowing(MeshRedistribution redistribution) {
 
 constexpr Real kBound = 25;  // degrees: below it by t = 1.5 on level 2
 
-Real degrees(const Vec3& u, const Vec3& w) {
-  return std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / std::numbers::pi;
-}
-
 TEST(MeshQualityRun, TheNeckThinsTrianglesIntoNeedlesThatNoSwapRaises) {
   for (const MeshRedistribution redistribution :
        {MeshRedistribution::incremental, MeshRedistribution::balance}) {
@@ -55,7 +51,7 @@ TEST(MeshQualityRun, TheNeckThinsTrianglesIntoNeedlesThatNoSwapRaises) {
       Real smallest = 180;
       int apex = 0;
       for (int j = 0; j < 3; ++j) {
-        const Real a = degrees(x(v[(j + 1) % 3]) - x(v[j]), x(v[(j + 2) % 3]) - x(v[j]));
+        const Real a = angle_degrees(x(v[(j + 1) % 3]) - x(v[j]), x(v[(j + 2) % 3]) - x(v[j]));
         if (a < smallest) smallest = a, apex = j;
       }
       if (smallest >= kBound) continue;
