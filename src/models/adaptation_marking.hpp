@@ -31,8 +31,9 @@ struct MarkingParameters {
   /// possible and raises the smaller angle ...
   Real min_angle_degrees = 20;
   /// ... and the pair bends by at most this (degrees, SwapQuality::bend_degrees): at a neck the
-  /// swaps of bent pairs move the P2 surface's curvature (docs/results/adaptive_meshes.md).
-  Real max_swap_bend_degrees = 180;
+  /// swaps of bent pairs move the P2 surface's curvature, and they can fold the mesh in the next
+  /// step (docs/results/adaptive_meshes.md).
+  Real max_swap_bend_degrees = 10;
 };
 
 /// The sets of one marking, all in the numbering of the marked mesh. Refining, coarsening and

@@ -104,7 +104,7 @@ ConfigSchema make_simulation_schema() {
   s.declare_integer("adapt_buffer_layers", 2, R::at_least(0),  "", "adapt: triangle layers (sharing a vertex) added around the band, so that the interface stays inside it between adaptations");
   s.declare_real   ("adapt_curvature_bound", 1.0, R::greater_than(0), "1", "adapt: refine triangles where h |B_h| exceeds this (necks; |B_h| = sqrt(2) on the unit sphere)");
   s.declare_real   ("adapt_swap_angle", 15.0, R::closed(0, 60), "deg", "adapt: swap edges whose triangles have an angle below this, if the swap raises it; 0 = no swaps");
-  s.declare_real   ("adapt_swap_bend", 180.0, R::closed(0, 180), "deg", "adapt: swap only edges whose two flat triangles' normals differ by at most this: a swap moves the P2 surface by its interpolation error, which at a neck moves min K (docs/results/adaptive_meshes.md); 180 = any");
+  s.declare_real   ("adapt_swap_bend", 10.0, R::closed(0, 180), "deg", "adapt: swap only edges whose two flat triangles' normals differ by at most this: a swap moves the P2 surface by its interpolation error, which at a neck moves min K and can fold the mesh in the next step (docs/results/adaptive_meshes.md); 180 = any");
 
   s.begin_group("linear solver");
   s.declare_choice ("linear_solver", "lagged_mumps", {"lagged_mumps", "lagged_mumps_single", "lagged_umfpack", "lagged_sparselu", "mumps", "umfpack", "sparselu"},
