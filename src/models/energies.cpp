@@ -65,8 +65,12 @@ Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
   });
 }
 
-Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const VecX& H,
-                     const ModelParameters& parameters) {
+namespace {
+// sum_over_elements of the Helfrich density k(phi)/2 (H - H0(phi))^2 JxW at the quadrature
+// points, each added to the slot that slot(phi_q) names (0 or 1).
+template <typename Slot>
+Eigen::Vector2d helfrich_sums(const SurfaceGeometry& geometry, const VecX& phi, const VecX& H,
+                              const ModelParameters& parameters, Slot&& slot) {
   check_scalar(geometry, phi, "helfrich_energy (phi)");
   check_scalar(geometry, H, "helfrich_energy (H)");
   return sum_over_elements(geometry, [&](Index t) {
@@ -74,15 +78,28 @@ Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const Vec
     const auto phi_e = element_values(phi, dofs);
     const auto H_e = element_values(H, dofs);
     const ElementPoints points(geometry, t);
-    Real sum = 0.0;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     for (Index q = 0; q < geometry.n_quadrature_points(); ++q) {
       const auto& N = geometry.tables().p2_values[q];
       const Real phi_q = N.dot(phi_e);
       const Real dH = N.dot(H_e) - parameters.H0.value(phi_q);
-      sum += points.JxW(q) * 0.5 * parameters.k.value(phi_q) * dH * dH;
+      sum[slot(phi_q)] += points.JxW(q) * 0.5 * parameters.k.value(phi_q) * dH * dH;
     }
     return sum;
   });
+}
+}  // namespace
+
+Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const VecX& H,
+                     const ModelParameters& parameters) {
+  return helfrich_sums(geometry, phi, H, parameters, [](Real) { return 0; })[0];
+}
+
+PhaseSplit helfrich_energy_by_phase(const SurfaceGeometry& geometry, const VecX& phi,
+                                    const VecX& H, const ModelParameters& parameters) {
+  const Eigen::Vector2d sums =
+      helfrich_sums(geometry, phi, H, parameters, [](Real phi_q) { return phi_q < 0 ? 0 : 1; });
+  return {sums[0], sums[1]};
 }
 
 Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u) {

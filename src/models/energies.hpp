@@ -21,6 +21,14 @@ Real ginzburg_landau_energy(const SurfaceGeometry& geometry, const VecX& phi,
 Real helfrich_energy(const SurfaceGeometry& geometry, const VecX& phi, const VecX& H,
                      const ModelParameters& parameters);
 
+/// E_H split by the phase at the quadrature point: `minus` over phi < 0, `plus` over phi >= 0
+/// (their sum is helfrich_energy up to the order of summation).
+struct PhaseSplit {
+  Real minus = 0, plus = 0;
+};
+PhaseSplit helfrich_energy_by_phase(const SurfaceGeometry& geometry, const VecX& phi,
+                                    const VecX& H, const ModelParameters& parameters);
+
 /// E_K = int |u|^2 / 2, u a component-blocked (P2)^3 field.
 Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u);
 

@@ -274,9 +274,10 @@ const StepDiagnostics& Simulation::step(Real tau) {
   const Real E_after_u = E_K + E_GL + E_H_old;
   const bool moves = par.surface_moves();
   if (moves) next.H = flow.H;
-  const Real E_after_flow = moves ? E_K + E_GL + E_H(next.H) : E_after_u;
-  const Real E_after_normal =
-      moves ? energy_after_normal_motion(next, tau, flow.Y, d) : E_after_flow;
+  const Real E_H_after_flow = moves ? E_H(next.H) : E_H_old;
+  const Real E_after_flow = E_K + E_GL + E_H_after_flow;
+  const StageEnergy after_normal = moves ? energy_after_normal_motion(next, tau, flow.Y, d)
+                                         : StageEnergy{E_after_flow, E_H_after_flow};
   // (3) Move the nodes, (4) lift: nodal values are kept as they are.
   try {
     const auto geometry_start = Clock::now();
@@ -305,8 +306,11 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.E_rate_ch = (E_after_ch - E_previous) / tau;
   d.E_rate_kinetic = (E_after_u - E_after_ch) / tau;
   d.E_rate_curvature = (E_after_flow - E_after_u) / tau;
-  d.E_rate_normal = (E_after_normal - E_after_flow) / tau;
-  d.E_rate_redistribution = (d.E_total - E_after_normal) / tau;
+  d.E_rate_normal = (after_normal.total - E_after_flow) / tau;
+  d.E_rate_redistribution = (d.E_total - after_normal.total) / tau;
+  d.E_H_rate_ch = (E_H_old - diagnostics_.E_H) / tau;
+  d.E_H_rate_normal = (after_normal.E_H - E_H_after_flow) / tau;
+  d.E_H_rate_redistribution = (d.E_H - after_normal.E_H) / tau;
   d.step_s = seconds_since(start);
   fields_ = std::move(next);
   adapt_energy_jump_ = adapt_s_ = 0;
@@ -317,8 +321,9 @@ const StepDiagnostics& Simulation::step(Real tau) {
   return diagnostics_;
 }
 
-Real Simulation::energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
-                                            StepDiagnostics& d) const {
+Simulation::StageEnergy Simulation::energy_after_normal_motion(const SurfaceFields& next,
+                                                                Real tau, const VecX& Y,
+                                                                StepDiagnostics& d) const {
   const SurfaceGeometry& geometry = surface_.geometry();
   const Points normals = nodal_normals(geometry);
   const VecX u_normal = (to_points(next.u).array() * normals.array()).rowwise().sum();
@@ -326,7 +331,12 @@ Real Simulation::energy_after_normal_motion(const SurfaceFields& next, Real tau,
   d.max_redistribution = (to_points(Y) - normal_update).rowwise().norm().maxCoeff();
   const SurfaceGeometry normally_moved(surface_.mesh(), geometry.nodes() + normal_update,
                                        geometry.rule(), GeometryCache::none);
-  return total_energy(normally_moved, next, settings_.model);
+  // total_energy's sum, in its order, with its E_H part kept.
+  const ModelParameters& par = settings_.model;
+  Real E = kinetic_energy(normally_moved, next.u, par);
+  if (par.has_phase_field()) E += ginzburg_landau_energy(normally_moved, next.phi, par);
+  const Real E_H = next.H.size() ? helfrich_energy(normally_moved, next.phi, next.H, par) : 0.0;
+  return {E + E_H, E_H};
 }
 
 void Simulation::check_moved_mesh(const StepDiagnostics& d) const {

@@ -123,10 +123,13 @@ class Simulation {
   /// The initial fields on the current nodes, after the pre-relaxation of a moving surface.
   void set_initial_fields();
   void check_moved_mesh(const StepDiagnostics& d) const;
-  /// The energy split of step(): E_total of `next` on S^{n-1} with every node moved by
-  /// tau (u^n . n) n (n its nodal normal); sets d.max_redistribution from the update Y.
-  Real energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
-                                  StepDiagnostics& d) const;
+  /// The energy split of step(): E_total and E_H of `next` on S^{n-1} with every node moved
+  /// by tau (u^n . n) n (n its nodal normal); sets d.max_redistribution from the update Y.
+  struct StageEnergy {
+    Real total = 0, E_H = 0;
+  };
+  StageEnergy energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
+                                         StepDiagnostics& d) const;
 
   SimulationSettings settings_;
   DiscreteSurface surface_;

@@ -25,6 +25,8 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("E_rate_kinetic", d.E_rate_kinetic), f("E_rate_curvature", d.E_rate_curvature);
   f("E_rate_normal", d.E_rate_normal);
   f("E_rate_redistribution", d.E_rate_redistribution), f("max_redistribution", d.max_redistribution);
+  f("E_H_rate_ch", d.E_H_rate_ch), f("E_H_rate_normal", d.E_H_rate_normal);
+  f("E_H_rate_redistribution", d.E_H_rate_redistribution);
   f("area", d.area), f("volume", d.volume), f("reduced_volume", d.reduced_volume);
   f("phi_integral", d.phi_integral), f("div_u_l2", d.div_u_l2), f("u_normal_l2", d.u_normal_l2);
   f("momentum", d.momentum), f("angular_momentum", d.angular_momentum);
@@ -35,7 +37,8 @@ void for_each_column(Diagnostics& d, F&& f) {
   f("H_min", d.H_min), f("H_max", d.H_max);
   f("trB_minus_H_l2", d.trB_minus_H_l2), f("H_int_phase_minus", d.H_int_phase_minus);
   f("H_int_phase_plus", d.H_int_phase_plus), f("H_mean_phase_minus", d.H_mean_phase_minus);
-  f("H_mean_phase_plus", d.H_mean_phase_plus), f("min_angle", d.min_angle);
+  f("H_mean_phase_plus", d.H_mean_phase_plus), f("E_H_phase_minus", d.E_H_phase_minus);
+  f("E_H_phase_plus", d.E_H_phase_plus), f("min_angle", d.min_angle);
   f("triangles", d.triangles), f("flow_unknowns", d.flow_unknowns);
   f("adapt_energy_jump", d.adapt_energy_jump);
   f("ch_iterations", d.ch_iterations), f("flow_iterations", d.flow_iterations);
@@ -83,6 +86,12 @@ void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
   d.E_GL = parameters.has_phase_field() ? ginzburg_landau_energy(geometry, fields.phi, parameters)
                                         : 0.0;
   d.E_H = fields.H.size() ? helfrich_energy(geometry, fields.phi, fields.H, parameters) : 0.0;
+  const PhaseSplit E_H_split = fields.H.size()
+                                   ? helfrich_energy_by_phase(geometry, fields.phi, fields.H,
+                                                              parameters)
+                                   : PhaseSplit{};
+  d.E_H_phase_minus = E_H_split.minus;
+  d.E_H_phase_plus = E_H_split.plus;
   d.E_total = d.E_K + d.E_GL + d.E_H;
   d.area = geometry.area();
   d.volume = geometry.volume();

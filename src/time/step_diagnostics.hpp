@@ -30,6 +30,11 @@ struct StepDiagnostics {
   Real E_rate_ch = 0, E_rate_kinetic = 0, E_rate_curvature = 0;
   Real E_rate_normal = 0, E_rate_redistribution = 0;
   Real max_redistribution = 0;  ///< max over the nodes of |Y^n - tau (u^n . n) n|
+  /// The E_H part of the stages (E_rate_curvature is all E_H): the Cahn-Hilliard stage (phi^n
+  /// in k(phi) and H0(phi)), the normal motion and the redistribution. E_rate_curvature +
+  /// E_H_rate_normal is the change of E_H by the material motion at fixed phi, minus the power
+  /// of the Helfrich force on u^n to the step's energy residual.
+  Real E_H_rate_ch = 0, E_H_rate_normal = 0, E_H_rate_redistribution = 0;
   Real area = 0, volume = 0, phi_integral = 0;
   Real reduced_volume = 0;   ///< v = 6 sqrt(pi) volume / area^(3/2) (1 for the sphere)
   Real div_u_l2 = 0;         ///< ||div_P u^n||_{L2(S^{n-1})}
@@ -52,6 +57,7 @@ struct StepDiagnostics {
   Real trB_minus_H_l2 = 0;   ///< ||tr B_h - H_h||_{L2}
   Real H_int_phase_minus = 0, H_int_phase_plus = 0;    ///< int_{phi<0} H_h, int_{phi>0} H_h
   Real H_mean_phase_minus = 0, H_mean_phase_plus = 0;  ///< the same divided by the phase areas
+  Real E_H_phase_minus = 0, E_H_phase_plus = 0;  ///< E_H over phi < 0 and over phi >= 0
   Real min_angle = 0;        ///< smallest angle of the vertex triangulation, degrees
   Index triangles = 0;       ///< of the triangulation of S^n
   Index flow_unknowns = 0;   ///< of the flow system on it (SurfaceFlowStep::system_size)
@@ -72,7 +78,7 @@ struct StepDiagnostics {
 };
 
 /// Fills the quantities of `d` that live on the surface S^n: energies, area, volume, phi
-/// integral, momentum, K, H, tr B - H, per-phase curvature, minimum angle, mesh size.
+/// integral, momentum, K, H, tr B - H, per-phase curvature and E_H, minimum angle, mesh size.
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
                    const SurfaceFields& fields, const ModelParameters& parameters,
                    StepDiagnostics& d);

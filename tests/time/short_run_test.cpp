@@ -68,6 +68,35 @@ TEST(ShortRun, EnergySplitAddsUpAndVanishesWhereNothingMoves) {
   }
 }
 
+// The E_H part of the energy split: with phase-dependent k the Cahn-Hilliard, curvature, normal
+// and redistribution stages of E_H add up to (E_H^n - E_H^{n-1})/tau, and the per-phase columns
+// to E_H; with constant k and H0 = 0 the phase field does not enter E_H, so its Cahn-Hilliard
+// stage is exactly zero.
+TEST(ShortRun, HelfrichPartOfTheEnergySplitAddsUp) {
+  for (const bool phase_dependent : {true, false}) {
+    SimulationSettings settings = coarse_settings(0.01);
+    if (phase_dependent) settings.model.k = {0.02, 0.5};
+    const std::vector<StepDiagnostics> d = run_steps(shifted_ellipsoid(2), settings, 5);
+    for (std::size_t n = 1; n < d.size(); ++n) {
+      const StepDiagnostics& s = d[n];
+      const Real rate = (s.E_H - d[n - 1].E_H) / s.tau;
+      const Real stages =
+          s.E_H_rate_ch + s.E_rate_curvature + s.E_H_rate_normal + s.E_H_rate_redistribution;
+      const Real scale = std::max({std::abs(s.E_H_rate_ch), std::abs(s.E_rate_curvature),
+                                   std::abs(s.E_H_rate_normal),
+                                   std::abs(s.E_H_rate_redistribution)});
+      EXPECT_LT(std::abs(stages - rate), 1e-10 * scale) << "step " << n;
+      EXPECT_NEAR(s.E_H_phase_minus + s.E_H_phase_plus, s.E_H, 1e-13 * s.E_H) << "step " << n;
+      if (phase_dependent) {
+        EXPECT_NE(s.E_H_rate_ch, 0.0) << "step " << n;
+        EXPECT_NE(s.E_H_rate_normal, 0.0) << "step " << n;
+      } else {
+        EXPECT_EQ(s.E_H_rate_ch, 0.0) << "step " << n;
+      }
+    }
+  }
+}
+
 // Minimum angle of the vertex triangulation over 20 steps of tau = 0.01 (t = 0.2), level 2, on
 // the shifted ellipsoid and on the unit sphere (the default example's surface; phi0 there
 // forms a symmetric furrow at the equator).
