@@ -32,8 +32,8 @@ struct StepDiagnostics {
   Real max_redistribution = 0;  ///< max over the nodes of |Y^n - tau (u^n . n) n|
   /// The E_H part of the stages (E_rate_curvature is all E_H): the Cahn-Hilliard stage (phi^n
   /// in k(phi) and H0(phi)), the normal motion and the redistribution. E_rate_curvature +
-  /// E_H_rate_normal is the change of E_H by the material motion at fixed phi, minus the power
-  /// of the Helfrich force on u^n to the step's energy residual.
+  /// E_H_rate_normal is the rate of change of E_H by the material motion at fixed phi: minus
+  /// the power of the Helfrich force on u^n, up to the step's energy residual.
   Real E_H_rate_ch = 0, E_H_rate_normal = 0, E_H_rate_redistribution = 0;
   Real area = 0, volume = 0, phi_integral = 0;
   Real reduced_volume = 0;   ///< v = 6 sqrt(pi) volume / area^(3/2) (1 for the sphere)
