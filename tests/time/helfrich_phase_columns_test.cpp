@@ -1,7 +1,9 @@
 // The per-phase Helfrich columns of the diagnostics: E_H_phase_minus and E_H_phase_plus split
 // E_H by the sign of phi at the quadrature points, so they add up to E_H and trade places when
-// the phases do. (A split by the sign at the quadrature points integrates an indicator: it
-// converges only at first order and irregularly in h, as H_int_phase_* does.)
+// the phases do. (A split by the sign at the quadrature points integrates an indicator, so its
+// error against the continuous phase integrals does not fall regularly with h: on the sphere of
+// these tests, phase phi >= 0, 2.6e-2, 2.9e-3, 5.1e-3 relative on levels 2, 3, 4; no order is
+// asserted. H_int_phase_* split the same way.)
 #include <gtest/gtest.h>
 
 #include <cmath>
