@@ -15,6 +15,12 @@ namespace {
 constexpr MUMPS_INT kJobInit = -1, kJobEnd = -2, kJobAnalyze = 1, kJobFactorize = 2, kJobSolve = 3;
 constexpr MUMPS_INT kUseCommWorld = -987654;  // MPI_COMM_WORLD of the sequential MPI stub
 constexpr int kMaxWorkspaceRetries = 4;
+/// ICNTL(14), the workspace beyond the analysis estimate in percent (MUMPS's default is 20).
+/// Pivots delayed by the threshold pivoting enlarge the fronts: the flow system at tau ~1e-4
+/// delays up to 24k of its 89k pivots and overflowed 20 % (a retry, which repeats the whole
+/// factorization); 60 % needed no retry in the adapted eps = 0.02 runs (docs/benchmarks.md).
+/// The factors are the same either way: only the memory reserved for them changes.
+constexpr MUMPS_INT kWorkspacePercent = 60;
 /// Below this size PORD is replaced by AMF: PORD calls exit() on graphs of one or two vertices
 /// ("Error in function orderMinPriority: no valid number of stages in multisector"), and for
 /// small matrices the ordering hardly matters.
@@ -151,6 +157,7 @@ class Instance final : public MumpsInstance {
     // machine-precision default) instead of factorizing through them. Without it a singular
     // matrix is caught only if a pivot comes out exactly zero, which after scaling it rarely does.
     id_.icntl[23] = 1;
+    id_.icntl[13] = kWorkspacePercent;  // ICNTL(14)
   }
   /// The values of A in this arithmetic: A's own array for double, a rounded copy for single.
   Scalar* values(const SparseMatrix& A) {
@@ -191,6 +198,10 @@ double MumpsSolver::factorization_megabytes() const {
   return instance_->initialized() && is_factorized() ? instance_->infog(18) : 0.0;
 }
 
+int MumpsSolver::delayed_pivots() const {
+  return instance_->initialized() && is_factorized() ? instance_->infog(13) : 0;
+}
+
 double MumpsSolver::factor_entries() const {
   if (!instance_->initialized() || !is_factorized()) return 0.0;
   const MUMPS_INT entries = instance_->infog(29);  // negative: in millions
@@ -220,8 +231,10 @@ void MumpsSolver::factorize_values() {
   const SparseMatrix& A = matrix();
   MumpsInstance& m = *instance_;
   m.factorize(A);
-  for (int retry = 0; retry < kMaxWorkspaceRetries && is_workspace_error(m.infog(1)); ++retry) {
+  workspace_retries_ = 0;
+  while (workspace_retries_ < kMaxWorkspaceRetries && is_workspace_error(m.infog(1))) {
     m.retry_factorization_with_more_workspace();
+    ++workspace_retries_;
   }
   VESICLE_CHECK(m.infog(1) >= 0, name() << ": numeric factorization of the " << A.rows() << " x "
                                         << A.cols() << " matrix failed: INFOG(1) = "

@@ -26,7 +26,8 @@ class MumpsInstance;  // the MUMPS library instance of one arithmetic (mumps_sol
 /// threshold (ICNTL(24) = 1, CNTL(3) = 0: about machine precision times the norm of the scaled
 /// matrix); factorize() then throws, naming the number of such pivots (INFOG(28)). When the
 /// factorization runs out of its estimated workspace (INFOG(1) = -9 and relatives) it is
-/// retried with twice the relaxation ICNTL(14), at most four times.
+/// retried with twice the relaxation ICNTL(14) (60 % to begin with, so that delayed pivots
+/// rarely need it), at most four times.
 /// \note Not used: the block low-rank factorization (ICNTL(35)); its clustering crashes in
 /// Debian 12's SCOTCH 7.0.3 (docs/benchmarks.md).
 class MumpsSolver final : public DirectSolver {
@@ -60,6 +61,11 @@ class MumpsSolver final : public DirectSolver {
   double factorization_megabytes() const;
   /// Entries in the L and U factors of the last factorization (INFOG(29)); 0 before one.
   double factor_entries() const;
+  /// Pivots the last factorization delayed by the threshold pivoting (INFOG(13)); 0 before one.
+  int delayed_pivots() const;
+  /// Times the last factorization ran out of its workspace and was repeated with more (the
+  /// estimate of the analysis plus 60 %: kWorkspacePercent in mumps_solver.cpp).
+  int workspace_retries() const { return workspace_retries_; }
 
  protected:
   void analyze_pattern() override;
@@ -69,6 +75,7 @@ class MumpsSolver final : public DirectSolver {
  private:
   Precision precision_;
   std::unique_ptr<MumpsInstance> instance_;
+  int workspace_retries_ = 0;
 };
 
 }  // namespace vesicle

@@ -73,6 +73,20 @@ TEST(MumpsSolver, ReportsFactorizationStatistics) {
   EXPECT_LE(solver.factor_entries(), static_cast<double>(A.rows()) * A.rows());
 }
 
+// The Oseen saddle point of N = 20 delays about 500 of its 1200 pivots, which overflows MUMPS's
+// default workspace (ICNTL(14) = 20 %: one retry, a second full factorization); the 60 % this
+// solver reserves holds them, and the factors solve to double accuracy.
+TEST(MumpsSolver, DelayedPivotsFitTheWorkspaceWithoutARetry) {
+  const SparseMatrix A = test::oseen_saddle_point(20, 1.0);
+  const VecX b = test::random_vector(static_cast<Index>(A.rows()), 5);
+  MumpsSolver solver;
+  solver.factorize(A);
+  EXPECT_GT(solver.delayed_pivots(), A.rows() / 4);
+  EXPECT_EQ(solver.workspace_retries(), 0);
+  VecX x;
+  EXPECT_LT(solver.solve(b, x).relative_residual, 1e-13);
+}
+
 TEST(MumpsSolver, InstancesAreIndependent) {
   MumpsSolver first, second;
   const SparseMatrix A = test::oseen_saddle_point(10, 1.0);
