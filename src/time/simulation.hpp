@@ -38,7 +38,7 @@ struct SimulationSettings {
   Real initial_rotation = 0;   ///< omega of an initial rigid rotation u0 = omega e_z x x
   Real tau = 1e-3;
   int quadrature_degree = 8;
-  std::string linear_solver = "lagged_mumps";
+  std::string linear_solver = "lagged_mumps_single";
   Real relax_tolerance = 1e-5;    ///< pre-relaxation stops when max |Y| < this times max edge
   int relax_max_iterations = 100;
   Real min_angle_limit = 2;       ///< degrees: a moving-surface step whose mesh has a smaller angle fails

@@ -107,8 +107,8 @@ ConfigSchema make_simulation_schema() {
   s.declare_real   ("adapt_swap_bend", 180.0, R::closed(0, 180), "deg", "adapt: swap only edges whose two flat triangles' normals differ by at most this: a swap moves the P2 surface by its interpolation error, which at a neck moves min K (docs/results/adaptive_meshes.md); 180 = any");
 
   s.begin_group("linear solver");
-  s.declare_choice ("linear_solver", "lagged_mumps", {"lagged_mumps", "lagged_mumps_single", "lagged_umfpack", "lagged_sparselu", "mumps", "umfpack", "sparselu"},
-                    "solver of each step's linear systems: GMRES preconditioned by an earlier MUMPS (single-precision MUMPS, UMFPACK, SparseLU) factorization, refactorized when GMRES slows down; or a fresh direct factorization every step (docs/benchmarks.md)");
+  s.declare_choice ("linear_solver", "lagged_mumps_single", {"lagged_mumps_single", "lagged_mumps", "lagged_umfpack", "lagged_sparselu", "mumps", "umfpack", "sparselu"},
+                    "solver of each step's linear systems: GMRES (residual in double) preconditioned by an earlier single-precision MUMPS (double-precision MUMPS, UMFPACK, SparseLU) factorization, refactorized when GMRES slows down; or a fresh direct factorization every step (docs/benchmarks.md)");
   // clang-format on
 
   s.add_check("torus_r < torus_R (an embedded torus)", [](const Config& c) {

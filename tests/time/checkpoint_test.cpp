@@ -19,7 +19,7 @@ class CheckpointTest : public testing::TemporaryFolderTest {
  protected:
   static SimulationSettings settings() {
     SimulationSettings s = testing::coarse_settings(0.01);
-    s.linear_solver = "lagged_mumps";  // history-dependent solves: the hard case
+    s.linear_solver = "lagged_mumps_single";  // the default: history-dependent solves, the hard case
     return s;
   }
   static TimeStepSettings adaptive() {
@@ -152,6 +152,15 @@ TEST_F(CheckpointTest, RestartAcrossMeshAdaptationsIsBitwiseTheUninterruptedRun)
   const Checkpoint last = read_checkpoint(list_checkpoints(folder_ / "part").front());
   EXPECT_NE(static_cast<Index>(last.triangles.size() / 3), initial);
   EXPECT_FALSE(last.bisection_history.empty());
+}
+
+// The double-precision factors of lagged_mumps restart bitwise too, across adaptations.
+TEST_F(CheckpointTest, RestartWithDoublePrecisionFactorsIsBitwiseTheUninterruptedRun) {
+  SimulationSettings s = testing::rotating_with_adaptation(settings(), 0.1, 8, 2, 0, 0.1);
+  s.linear_solver = "lagged_mumps";
+  TimeStepSettings fixed;
+  fixed.tau = 0.02;
+  expect_bitwise_restart(make_icosphere(1), s, fixed);
 }
 
 // The PI rule carries its previous error estimate through the checkpoint.
