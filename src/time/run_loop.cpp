@@ -87,6 +87,7 @@ std::optional<StopReason> RunLoop::stop_before_step() const {
 }
 
 std::optional<StopReason> RunLoop::step() {
+  const TimeStepControllerState controller_before = controller_.state();
   try {
     if (const auto report = simulation_.adapt_if_due(); report && report->changed()) {
       controller_.mesh_modified();
@@ -104,6 +105,8 @@ std::optional<StopReason> RunLoop::step() {
   const Real E_previous = simulation_.diagnostics().E_total;
   const Real t_previous = simulation_.time();
   if (!advance(simulation_, controller_, criteria_.t_end, hooks_, result_)) {
+    // The last good step is the one before the adaptation: so its checkpoint is.
+    if (simulation_.undo_adaptation()) controller_.restore(controller_before);
     return StopReason::failure;
   }
   const StepDiagnostics& d = simulation_.diagnostics();

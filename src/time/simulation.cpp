@@ -90,6 +90,7 @@ std::optional<AdaptationReport> Simulation::adapt_if_due() {
     throw;
   }
   if (report.changed()) {
+    before_adaptation_ = BeforeAdaptation{before, history};
     // w^{n-1} = u^{n-1} - Y^{n-1}/tau of the carried fields; the momenta and the volume keep
     // their targets, which the next step's constraints hold.
     w_ = settings_.model.surface_moves() ? VecX(fields_.u - fields_.Y / diagnostics_.tau)
@@ -101,6 +102,16 @@ std::optional<AdaptationReport> Simulation::adapt_if_due() {
   }
   adapt_s_ = seconds_since(start);
   return report;
+}
+
+bool Simulation::undo_adaptation() {
+  if (!before_adaptation_ || before_adaptation_->state.step != step_) return false;
+  restore_mesh(before_adaptation_->history, before_adaptation_->state.nodes,
+               "the mesh before the adaptation");
+  restore(before_adaptation_->state);
+  before_adaptation_.reset();
+  adapt_energy_jump_ = adapt_s_ = 0;
+  return true;
 }
 
 void Simulation::restore_mesh(const std::vector<std::int64_t>& history, const Points& nodes,

@@ -90,6 +90,12 @@ class Simulation {
   /// carry the energy jump. Call it between steps (RunLoop does); state() afterwards is of the
   /// new mesh. Throws vesicle::Error like modify_surface; the state is then unchanged.
   std::optional<AdaptationReport> adapt_if_due();
+  /// Puts back the mesh and state from before the adaptation that adapt_if_due() made at the
+  /// current step, if it made one and no step has been taken since; returns whether it did.
+  /// For a step that fails for good right after an adaptation: the last good step is then the
+  /// state before the adaptation, which a checkpoint keeps and a restart adapts again exactly as
+  /// the run did (adapting an adapted mesh once more is not the same mesh).
+  bool undo_adaptation();
   /// The refinement history of the adapted mesh (null without adaptation): what a checkpoint
   /// stores besides state().
   const SurfaceAdaptation* adaptation() const { return adaptation_.get(); }
@@ -148,6 +154,12 @@ class Simulation {
   std::unique_ptr<SurfaceAdaptation> adaptation_;
   /// Of the adaptation before the next step: its energy jump and wall time.
   Real adapt_energy_jump_ = 0, adapt_s_ = 0;
+  /// What undo_adaptation() puts back: the state and bisection history before the last change.
+  struct BeforeAdaptation {
+    SimulationState state;
+    std::vector<std::int64_t> history;
+  };
+  std::optional<BeforeAdaptation> before_adaptation_;
 };
 
 }  // namespace vesicle

@@ -269,6 +269,56 @@ TEST_F(CheckpointTest, FailedStepKeepsTheLastGoodStateAndItsCheckpoint) {
   EXPECT_TRUE(saved.state.nodes == initial.nodes);
 }
 
+// A step that fails for good right after an adaptation (injected: the controller is given a
+// negative tau after step 2, and the adaptation comes before step 3) leaves the state of step 2
+// from before the adaptation, on its mesh, and its checkpoint: a restart then adapts as the run
+// did, where a checkpoint of the adapted mesh would be adapted once more into another mesh.
+TEST_F(CheckpointTest, AStepFailingAfterAnAdaptationLeavesTheStateBeforeIt) {
+  const SimulationSettings s = testing::rotating_with_adaptation(settings(), 0.1, 8, 2, 0, 0.1);
+  TimeStepSettings fixed;
+  fixed.tau = 0.02;
+  fixed.max_retries = 0;
+  Simulation reference(make_icosphere(1), s);
+  reference.initialize();
+  reference.step(fixed.tau);
+  reference.step(fixed.tau);
+  const SimulationState step2 = reference.state();
+
+  Simulation a(make_icosphere(1), s);
+  TimeStepController c(fixed);
+  a.initialize();
+  SimulationOutput output(folder_, 1);
+  output.record(a);
+  CheckpointWriter checkpoints(folder_, "", 10);
+  RunHooks hooks;
+  hooks.checkpoints = &checkpoints;
+  std::vector<std::string> notices;
+  hooks.on_notice = [&](const std::string& n) { notices.push_back(n); };
+  hooks.on_step = [&](const Simulation& sim) {
+    if (sim.step_count() != 2) return;
+    TimeStepControllerState broken = c.state();
+    broken.tau = -1;
+    c.restore(broken);
+  };
+  StopCriteria stop;
+  stop.t_end = 1;
+  const RunResult r = run_simulation(a, output, stop, c, hooks);
+  ASSERT_EQ(r.reason, StopReason::failure);
+  EXPECT_EQ(r.failed_step, 3);
+  EXPECT_NE(r.message.find("tau must be > 0"), std::string::npos) << r.message;
+  ASSERT_FALSE(notices.empty());
+  EXPECT_NE(notices.front().find("after step 2: mesh adapted"), std::string::npos)
+      << notices.front();
+  expect_same_state(a.state(), step2);
+  EXPECT_EQ(a.surface().mesh().n_triangles(), reference.surface().mesh().n_triangles());
+  const Checkpoint saved = read_checkpoint(list_checkpoints(folder_).front());
+  EXPECT_EQ(saved.state.step, 2);
+  EXPECT_TRUE(saved.state.nodes == step2.nodes);
+  EXPECT_EQ(static_cast<Index>(saved.triangles.size() / 3),
+            reference.surface().mesh().n_triangles());
+  EXPECT_EQ(saved.bisection_history, reference.adaptation()->bisection().history());
+}
+
 // The recorded wall time adds the time of the processes before a restart to this one's, so a
 // run continued across sessions reports the time of all of them.
 TEST_F(CheckpointTest, WallTimeAddsUpAcrossRestarts) {
