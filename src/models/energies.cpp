@@ -127,12 +127,18 @@ Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u,
   return parameters.has_inertia() ? kinetic_energy(geometry, u) : 0.0;
 }
 
+EnergyParts energy_parts(const SurfaceGeometry& geometry, const SurfaceFields& fields,
+                         const ModelParameters& parameters) {
+  EnergyParts e;
+  e.E_K = kinetic_energy(geometry, fields.u, parameters);
+  if (parameters.has_phase_field()) e.E_GL = ginzburg_landau_energy(geometry, fields.phi, parameters);
+  if (fields.H.size()) e.E_H = helfrich_energy(geometry, fields.phi, fields.H, parameters);
+  return e;
+}
+
 Real total_energy(const SurfaceGeometry& geometry, const SurfaceFields& fields,
                   const ModelParameters& parameters) {
-  Real E = kinetic_energy(geometry, fields.u, parameters);
-  if (parameters.has_phase_field()) E += ginzburg_landau_energy(geometry, fields.phi, parameters);
-  if (fields.H.size()) E += helfrich_energy(geometry, fields.phi, fields.H, parameters);
-  return E;
+  return energy_parts(geometry, fields, parameters).total();
 }
 
 Real integral(const SurfaceGeometry& geometry, const VecX& f) {

@@ -37,9 +37,16 @@ Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u);
 Real kinetic_energy(const SurfaceGeometry& geometry, const VecX& u,
                     const ModelParameters& parameters);
 
-/// E_K + E_GL + E_H of the fields on this surface, as measured in the diagnostics: E_K only
-/// with inertia, E_GL only with a phase field, E_H only with a mean curvature unknown
-/// (fields.H not empty).
+/// The parts of the energy of the fields on this surface, as measured in the diagnostics: E_K
+/// only with inertia, E_GL only with a phase field, E_H only with a mean curvature unknown
+/// (fields.H not empty); the others 0.
+struct EnergyParts {
+  Real E_K = 0, E_GL = 0, E_H = 0;
+  Real total() const { return E_K + E_GL + E_H; }
+};
+EnergyParts energy_parts(const SurfaceGeometry& geometry, const SurfaceFields& fields,
+                         const ModelParameters& parameters);
+/// E_K + E_GL + E_H: energy_parts(...).total().
 Real total_energy(const SurfaceGeometry& geometry, const SurfaceFields& fields,
                   const ModelParameters& parameters);
 

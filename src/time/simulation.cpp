@@ -342,12 +342,8 @@ Simulation::StageEnergy Simulation::energy_after_normal_motion(const SurfaceFiel
   d.max_redistribution = (to_points(Y) - normal_update).rowwise().norm().maxCoeff();
   const SurfaceGeometry normally_moved(surface_.mesh(), geometry.nodes() + normal_update,
                                        geometry.rule(), GeometryCache::none);
-  // total_energy's sum, in its order, with its E_H part kept.
-  const ModelParameters& par = settings_.model;
-  Real E = kinetic_energy(normally_moved, next.u, par);
-  if (par.has_phase_field()) E += ginzburg_landau_energy(normally_moved, next.phi, par);
-  const Real E_H = next.H.size() ? helfrich_energy(normally_moved, next.phi, next.H, par) : 0.0;
-  return {E + E_H, E_H};
+  const EnergyParts E = energy_parts(normally_moved, next, settings_.model);
+  return {E.total(), E.E_H};
 }
 
 void Simulation::check_moved_mesh(const StepDiagnostics& d) const {
