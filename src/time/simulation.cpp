@@ -287,8 +287,8 @@ const StepDiagnostics& Simulation::step(Real tau) {
   if (moves) next.H = flow.H;
   const Real E_H_after_flow = moves ? E_H(next.H) : E_H_old;
   const Real E_after_flow = E_K + E_GL + E_H_after_flow;
-  const StageEnergy after_normal = moves ? energy_after_normal_motion(next, tau, flow.Y, d)
-                                         : StageEnergy{E_after_flow, E_H_after_flow};
+  const EnergyParts after_normal = moves ? energy_after_normal_motion(next, tau, flow.Y, d)
+                                         : EnergyParts{E_K, E_GL, E_H_after_flow};
   // (3) Move the nodes, (4) lift: nodal values are kept as they are.
   try {
     const auto geometry_start = Clock::now();
@@ -317,8 +317,8 @@ const StepDiagnostics& Simulation::step(Real tau) {
   d.E_rate_ch = (E_after_ch - E_previous) / tau;
   d.E_rate_kinetic = (E_after_u - E_after_ch) / tau;
   d.E_rate_curvature = (E_after_flow - E_after_u) / tau;
-  d.E_rate_normal = (after_normal.total - E_after_flow) / tau;
-  d.E_rate_redistribution = (d.E_total - after_normal.total) / tau;
+  d.E_rate_normal = (after_normal.total() - E_after_flow) / tau;
+  d.E_rate_redistribution = (d.E_total - after_normal.total()) / tau;
   d.E_H_rate_ch = (E_H_old - diagnostics_.E_H) / tau;
   d.E_H_rate_normal = (after_normal.E_H - E_H_after_flow) / tau;
   d.E_H_rate_redistribution = (d.E_H - after_normal.E_H) / tau;
@@ -332,7 +332,7 @@ const StepDiagnostics& Simulation::step(Real tau) {
   return diagnostics_;
 }
 
-Simulation::StageEnergy Simulation::energy_after_normal_motion(const SurfaceFields& next,
+EnergyParts Simulation::energy_after_normal_motion(const SurfaceFields& next,
                                                                 Real tau, const VecX& Y,
                                                                 StepDiagnostics& d) const {
   const SurfaceGeometry& geometry = surface_.geometry();
@@ -342,8 +342,7 @@ Simulation::StageEnergy Simulation::energy_after_normal_motion(const SurfaceFiel
   d.max_redistribution = (to_points(Y) - normal_update).rowwise().norm().maxCoeff();
   const SurfaceGeometry normally_moved(surface_.mesh(), geometry.nodes() + normal_update,
                                        geometry.rule(), GeometryCache::none);
-  const EnergyParts E = energy_parts(normally_moved, next, settings_.model);
-  return {E.total(), E.E_H};
+  return energy_parts(normally_moved, next, settings_.model);
 }
 
 void Simulation::check_moved_mesh(const StepDiagnostics& d) const {

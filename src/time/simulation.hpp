@@ -9,6 +9,7 @@
 
 #include "mesh/exact_surface.hpp"
 #include "models/cahn_hilliard_step.hpp"
+#include "models/energies.hpp"
 #include "models/surface_adaptation.hpp"
 #include "models/surface_flow_step.hpp"
 #include "time/step_diagnostics.hpp"
@@ -129,12 +130,9 @@ class Simulation {
   /// The initial fields on the current nodes, after the pre-relaxation of a moving surface.
   void set_initial_fields();
   void check_moved_mesh(const StepDiagnostics& d) const;
-  /// The energy split of step(): E_total and E_H of `next` on S^{n-1} with every node moved
-  /// by tau (u^n . n) n (n its nodal normal); sets d.max_redistribution from the update Y.
-  struct StageEnergy {
-    Real total = 0, E_H = 0;
-  };
-  StageEnergy energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
+  /// The energy split of step(): the energies of `next` on S^{n-1} with every node moved by
+  /// tau (u^n . n) n (n its nodal normal); sets d.max_redistribution from the update Y.
+  EnergyParts energy_after_normal_motion(const SurfaceFields& next, Real tau, const VecX& Y,
                                          StepDiagnostics& d) const;
 
   SimulationSettings settings_;
