@@ -79,20 +79,18 @@ StepDiagnostics StepDiagnostics::from_values(std::span<const double> values) {
 void measure_state(const SurfaceGeometry& geometry, const ShapeOperatorField& B,
                    const SurfaceFields& fields, const ModelParameters& parameters,
                    StepDiagnostics& d) {
-  d.E_K = kinetic_energy(geometry, fields.u, parameters);
+  const EnergyParts E = energy_parts(geometry, fields, parameters);
+  d.E_K = E.E_K, d.E_GL = E.E_GL, d.E_H = E.E_H;
   const Momenta m = momenta(geometry, fields.u);
   d.momentum = m.linear.norm();
   d.angular_momentum = m.angular.norm();
-  d.E_GL = parameters.has_phase_field() ? ginzburg_landau_energy(geometry, fields.phi, parameters)
-                                        : 0.0;
-  d.E_H = fields.H.size() ? helfrich_energy(geometry, fields.phi, fields.H, parameters) : 0.0;
   const PhaseSplit E_H_split = fields.H.size()
                                    ? helfrich_energy_by_phase(geometry, fields.phi, fields.H,
                                                               parameters)
                                    : PhaseSplit{};
   d.E_H_phase_minus = E_H_split.minus;
   d.E_H_phase_plus = E_H_split.plus;
-  d.E_total = d.E_K + d.E_GL + d.E_H;
+  d.E_total = E.total();
   d.area = geometry.area();
   d.volume = geometry.volume();
   d.reduced_volume = vesicle::reduced_volume(d.volume, d.area);
