@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <memory>
@@ -55,6 +56,27 @@ class Progress {
   Real t_end_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// A run that reached t_end or max_steps with the flow at rest but the energy still changing: say
+// why the equilibrium stop did not fire. The energy rate of the last step is r^n - D^n.
+void note_rest_without_stop(const RunResult& result, const SimulationRun& run) {
+  if (result.reason != StopReason::end_time && result.reason != StopReason::max_steps) return;
+  const StopCriteria& stop = run.stop_criteria();
+  const StepDiagnostics& d = run.simulation().diagnostics();
+  const Real rate = std::abs(d.energy_residual - d.dissipation);
+  if (stop.kinetic_tolerance <= 0 || d.E_K >= stop.kinetic_tolerance ||
+      rate < stop.energy_rate_tolerance) {
+    return;
+  }
+  fmt::print("note: the flow is at rest (E_K = {:.2g} < equilibrium_kinetic_tol) but E_total "
+             "changes by {:.2g} per unit time (equilibrium_energy_rate_tol = {:.2g}){}\n",
+             d.E_K, rate, stop.energy_rate_tolerance,
+             run.simulation().settings().model.redistribution == MeshRedistribution::balance
+                 ? ": with redistribution = \"balance\" the nodes keep moving at rest and the "
+                   "discrete energy with them; \"incremental\" keeps them, and such a run "
+                   "stops at equilibrium (docs/results/equilibrium.md)"
+                 : "");
+}
 
 void run_command(const RunOptions& options) {
   const auto notice = [](const std::string& text) { fmt::print(stderr, "vesicle: {}\n", text); };
@@ -110,6 +132,7 @@ void run_command(const RunOptions& options) {
   if (!options.quiet) {
     fmt::print("stopped: {} at t = {} after {} steps ({:.1f} s)\n", to_string(result.reason),
                simulation.time(), simulation.step_count(), run->wall_s());
+    note_rest_without_stop(result, *run);
     fmt::print("results in {}: diagnostics.csv (one row per step), summary.json, config.toml,\n"
                "  fields.pvd (open in ParaView: phi, mu, u, Pu, p, H, K per node), "
                "checkpoints/ (vesicle run --restart {})\n",

@@ -196,6 +196,14 @@ endforeach()
 vesicle_cli_test(cli_run_short
   STDOUT "stopped: end_time at t = 0.00[0-9]* after 3 steps" "results in run_short"
   ARGS run --output run_short --overwrite --set level=2 --set eps=0.1 --set t_end=0.003)
+# A run that ends at t_end with E_K below equilibrium_kinetic_tol but the energy still changing
+# says why it did not stop at equilibrium, and with the balance redistribution what would; the
+# short run is at rest only by the generous kinetic tolerance.
+vesicle_cli_test(cli_run_notes_rest_without_equilibrium
+  STDOUT "stopped: end_time" "note: the flow is at rest \\(E_K = [0-9.e-]+ < equilibrium_kinetic_tol\\) but E_total changes by [0-9.e+-]+ per unit time"
+         "\"incremental\" keeps them"
+  ARGS run --output run_rest_note --overwrite --set level=1 --set t_end=0.003
+       --set equilibrium_kinetic_tol=1e3 --set equilibrium_energy_rate_tol=1e-12)
 vesicle_cli_test(cli_run_refuses_existing_output EXIT 1 ONE_LINE_STDERR
   STDERR "output folder 'run_short' already holds a run"
   FIXTURES_REQUIRED cli_run_short_done

@@ -9,4 +9,5 @@ vesicle_add_test(time_validation_test LABEL validation
   SOURCES default_run_validation_test.cpp refinement_validation_test.cpp
           volume_constraint_validation_test.cpp modification_jolt_test.cpp
           adapted_run_validation_test.cpp overdamped_limit_validation_test.cpp mesh_quality_run_test.cpp
+          rest_validation_test.cpp
   LIBS vesicle_time)
