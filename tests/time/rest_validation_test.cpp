@@ -10,6 +10,7 @@
 // goes to t_max. About a minute: validation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -41,8 +42,8 @@ TEST(RestValidation, ThePhi0VesicleWithStiffPhasesStopsAtEquilibrium) {
               at_stop.E_K, at_stop.E_total, at_stop.K_min);
   EXPECT_EQ(result.reason, StopReason::equilibrium) << to_string(result.reason);
   EXPECT_LT(at_stop.t, 60);
-  // At rest, not frozen early: the flow has died out (E_K from 0.03 to 6e-9) and the shape is
-  // convex (min K 0.556 measured; a neck would be below 0).
+  // At rest, not frozen early: the flow has died out (E_K from its peak 0.14 to 6e-9) and the
+  // shape is convex (min K 0.556 measured; a neck would be below 0).
   EXPECT_LT(at_stop.E_K, setup.stop.kinetic_tolerance);
   EXPECT_GT(at_stop.K_min, 0.5);
   // And it stays at rest: 100 more steps of 0.1 change the energy by 8e-9 relative (measured;
