@@ -64,10 +64,7 @@ void note_rest_without_stop(const RunResult& result, const SimulationRun& run) {
   const StopCriteria& stop = run.stop_criteria();
   const StepDiagnostics& d = run.simulation().diagnostics();
   const Real rate = std::abs(d.energy_residual - d.dissipation);
-  if (stop.kinetic_tolerance <= 0 || d.E_K >= stop.kinetic_tolerance ||
-      rate < stop.energy_rate_tolerance) {
-    return;
-  }
+  if (d.E_K >= stop.kinetic_tolerance || stop.at_rest(d.E_K, rate)) return;
   fmt::print("note: the flow is at rest (E_K = {:.2g} < equilibrium_kinetic_tol) but E_total "
              "changes by {:.2g} per unit time (equilibrium_energy_rate_tol = {:.2g}){}\n",
              d.E_K, rate, stop.energy_rate_tolerance,

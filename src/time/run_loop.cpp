@@ -116,8 +116,7 @@ std::optional<StopReason> RunLoop::step() {
     result_.T = d.t;
     return StopReason::critical_time;
   }
-  if (d.E_K < criteria_.kinetic_tolerance &&
-      std::abs(d.E_total - E_previous) / d.tau < criteria_.energy_rate_tolerance) {
+  if (criteria_.at_rest(d.E_K, (d.E_total - E_previous) / d.tau)) {
     if (!equilibrium_since_) equilibrium_since_ = t_previous;
     // The window is measured up to round-off of the accumulated time.
     const Real window = criteria_.equilibrium_window - 1e-9 * d.tau;

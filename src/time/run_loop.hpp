@@ -2,6 +2,7 @@
 // The time loop with the stopping rules of MODEL.md 4, step size control, retries of failed
 // steps and checkpoints.
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -21,6 +22,10 @@ struct StopCriteria {
   /// ... in every step of the last window of this length (0: the last step alone): a single step
   /// whose rate happens to be small does not stop a run whose energy still drifts
   Real equilibrium_window = 1.0;
+  /// The equilibrium tolerances at one step: E_K and |dE_total/dt| below theirs.
+  bool at_rest(Real E_K, Real energy_rate) const {
+    return E_K < kinetic_tolerance && std::abs(energy_rate) < energy_rate_tolerance;
+  }
 };
 
 enum class StopReason { critical_time, equilibrium, end_time, max_steps, failure, interrupted };
